@@ -24,6 +24,17 @@ pub enum TrackError {
         /// What is wrong, naming the field.
         message: String,
     },
+    /// The structural model is singular or its modes failed their check.
+    #[error("track modes: {0}")]
+    Modal(String),
+    /// The modal cache could not be read or written.
+    #[error("modal cache {path}: {message}")]
+    Cache {
+        /// The cache file.
+        path: String,
+        /// What went wrong.
+        message: String,
+    },
     /// A section profile is unusable.
     #[error(transparent)]
     Profile(#[from] ProfileError),

@@ -8,12 +8,13 @@
 //! * [`interpolation`]: PCHIP and Bézier weights.
 //! * [`builtin`]: the embedded 07(009) No.18 turnout.
 //!
-//! The flexible track (Timoshenko rails, baseplates, modal reduction) is issue 7.
+//! * [`structure`]: the flexible track: Timoshenko rails, baseplates, pads, links; its modes.
 
 pub mod builtin;
 pub mod error;
 pub mod interpolation;
 pub mod rail_line;
+pub mod structure;
 pub mod turnout;
 pub mod turnout_file;
 

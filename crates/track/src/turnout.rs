@@ -147,6 +147,10 @@ pub struct Turnout {
     pub reference: Arc<stochrail_profile::ProfileTable>,
     /// How it was tabulated.
     pub settings: TurnoutSettings,
+    /// The flexible structure of the description, if it has one.
+    pub structure: Option<crate::structure::StructureFile>,
+    /// Where the description came from (for messages).
+    pub source: String,
 }
 
 /// A load transition from one rail to another within a panel.
@@ -308,6 +312,8 @@ impl Turnout {
             rail_names,
             reference,
             settings,
+            structure: file.structure,
+            source: name,
         })
     }
 

@@ -33,6 +33,9 @@ pub struct TurnoutFile {
     pub directions: Vec<String>,
     /// The rail bodies.
     pub rails: Vec<RailLineFile>,
+    /// The flexible structure (`[structure]`), absent for a turnout that is only geometry.
+    #[serde(default)]
+    pub structure: Option<crate::structure::StructureFile>,
 }
 
 /// A panel of the turnout.
@@ -156,6 +159,10 @@ impl TurnoutFile {
         }
         if self.rails.is_empty() {
             return bad("no [[rails]]".into());
+        }
+        if let Some(structure) = &self.structure {
+            let lines: Vec<String> = self.rails.iter().map(|r| r.line.clone()).collect();
+            structure.check(source, &lines)?;
         }
         for (k, p) in self.panels.iter().enumerate() {
             if !(p.from_m.is_finite() && p.to_m.is_finite() && p.to_m > p.from_m) {

@@ -1,0 +1,255 @@
+//! Modal reduction of the track model (seed eqs. 1–9): K φ = ω² M φ per independent component,
+//! modes up to the cut-off, mass-normalised (φᵀMφ = 1), with modal damping ratios.
+//!
+//! The accurate formulation (DESIGN.md §2.4): Cholesky K = L Lᵀ, eigenvalues μ = 1/ω² of the
+//! symmetric A = L⁻¹ M L⁻ᵀ (largest first are the lowest frequencies), φ = L⁻ᵀ x / √μ. Every kept
+//! mode's residual ‖Kφ − ω²Mφ‖ / ‖Kφ‖ is checked against [`RESIDUAL_LIMIT`]. The dense solver runs
+//! with a fixed parallelism ([`MODAL_THREADS`]) so that the modes do not depend on the caller's
+//! thread count.
+
+use faer::linalg::triangular_solve::{
+    solve_lower_triangular_in_place, solve_upper_triangular_in_place,
+};
+use faer::{Mat, Par, Side};
+
+use super::model::{PointInterpolation, SymmetricMatrix, TrackStructure};
+use crate::error::TrackError;
+
+/// Largest accepted mode residual.
+pub const RESIDUAL_LIMIT: f64 = 1e-8;
+/// Threads of the dense eigen-solver, whatever the caller's pool size.
+pub const MODAL_THREADS: usize = 2;
+
+/// The modes of one independent component.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalComponent {
+    /// Natural frequencies (Hz), ascending.
+    pub frequencies: Vec<f64>,
+    /// Circular frequencies ω (rad/s).
+    pub omega: Vec<f64>,
+    /// Modal damping ratios ζ.
+    pub damping: Vec<f64>,
+    /// Mass-normalised mode shapes, row-major by local DOF: `shapes[d * modes + r]`, so the rows
+    /// of the DOFs under a wheel are contiguous.
+    pub shapes: Vec<f64>,
+    /// Largest residual of its modes.
+    pub residual_max: f64,
+}
+
+impl ModalComponent {
+    /// Number of modes.
+    pub fn modes(&self) -> usize {
+        self.frequencies.len()
+    }
+
+    /// The row of mode values of local DOF `d`.
+    pub fn row(&self, d: usize) -> &[f64] {
+        let m = self.modes();
+        &self.shapes[d * m..(d + 1) * m]
+    }
+}
+
+/// The modal model: the structure and the modes of each component.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalModel {
+    /// The finite-element model.
+    pub structure: TrackStructure,
+    /// Modes per component (same order as `structure.components`).
+    pub components: Vec<ModalComponent>,
+    /// Cut-off (Hz).
+    pub fmax: f64,
+    /// Hash of the inputs (matrices, cut-off, damping): the cache key, recorded in every sample.
+    pub hash: String,
+    /// Wall time of the reduction (s; 0 when read from the cache).
+    pub seconds: f64,
+}
+
+/// How the modal damping ratio depends on the frequency (Hz).
+pub type DampingRule<'a> = &'a dyn Fn(f64) -> f64;
+
+impl ModalModel {
+    /// Total number of modes.
+    pub fn modes(&self) -> usize {
+        self.components.iter().map(|c| c.modes()).sum()
+    }
+
+    /// Computes the modes of `structure` up to `fmax` (Hz) with damping ratios `damping(f)`.
+    pub fn compute(
+        structure: TrackStructure,
+        fmax: f64,
+        damping: DampingRule<'_>,
+        hash: String,
+    ) -> Result<Self, TrackError> {
+        let started = std::time::Instant::now();
+        let previous = faer::get_global_parallelism();
+        faer::set_global_parallelism(Par::rayon(MODAL_THREADS));
+        let result = (0..structure.components.len())
+            .map(|c| reduce_component(&structure, c, fmax, damping))
+            .collect::<Result<Vec<_>, _>>();
+        faer::set_global_parallelism(previous);
+        Ok(Self {
+            components: result?,
+            structure,
+            fmax,
+            hash,
+            seconds: started.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// Global index of the first mode of component `c` (modes numbered component after component).
+    pub fn mode_offset(&self, c: usize) -> usize {
+        self.components[..c].iter().map(|m| m.modes()).sum()
+    }
+
+    /// All frequencies (Hz), component after component.
+    pub fn frequencies(&self) -> Vec<f64> {
+        self.components
+            .iter()
+            .flat_map(|c| c.frequencies.iter().copied())
+            .collect()
+    }
+
+    /// Mode values of the 10 element DOFs of `p` for a point at (dy, dz) from the axis: for each
+    /// mode of the component, the lateral and vertical displacement (`out_y`, `out_z`, resized).
+    pub fn point_shapes(
+        &self,
+        p: &PointInterpolation,
+        dy: f64,
+        dz: f64,
+        out_y: &mut Vec<f64>,
+        out_z: &mut Vec<f64>,
+    ) -> usize {
+        let (c, _) = self.structure.dof_component[p.dofs[0]];
+        let comp = &self.components[c];
+        let (wy, wz) = p.weights(dy, dz);
+        out_y.clear();
+        out_y.resize(comp.modes(), 0.0);
+        out_z.clear();
+        out_z.resize(comp.modes(), 0.0);
+        for (j, &d) in p.dofs.iter().enumerate() {
+            let row = comp.row(self.structure.dof_component[d].1);
+            for ((y, z), &phi) in out_y.iter_mut().zip(out_z.iter_mut()).zip(row) {
+                *y += wy[j] * phi;
+                *z += wz[j] * phi;
+            }
+        }
+        c
+    }
+}
+
+/// Dense copy of a sparse symmetric matrix.
+fn dense(a: &SymmetricMatrix) -> Mat<f64> {
+    let mut m = Mat::<f64>::zeros(a.n, a.n);
+    for r in 0..a.n {
+        for k in a.row_start[r]..a.row_start[r + 1] {
+            m[(r, a.columns[k])] = a.values[k];
+        }
+    }
+    m
+}
+
+fn reduce_component(
+    structure: &TrackStructure,
+    c: usize,
+    fmax: f64,
+    damping: DampingRule<'_>,
+) -> Result<ModalComponent, TrackError> {
+    let (k, m) = structure.component_matrices(c);
+    let n = k.n;
+    let lines: Vec<&str> = structure
+        .lines
+        .iter()
+        .filter(|l| l.component == c)
+        .map(|l| l.name.as_str())
+        .collect();
+    let par = Par::rayon(MODAL_THREADS);
+    let kd = dense(&k);
+    let llt = kd.llt(Side::Lower).map_err(|_| {
+        TrackError::Modal(format!(
+            "the stiffness matrix of the component with rails {} ({n} DOFs) is not positive definite: a DOF is not restrained",
+            lines.join(", ")
+        ))
+    })?;
+    let l = llt.L();
+    // A = L⁻¹ M L⁻ᵀ = L⁻¹ (L⁻¹ M)ᵀ, M symmetric.
+    let mut x = dense(&m);
+    solve_lower_triangular_in_place(l, x.as_mut(), par);
+    let mut a = x.transpose().to_owned();
+    solve_lower_triangular_in_place(l, a.as_mut(), par);
+    // Symmetrise the rounding.
+    for i in 0..n {
+        for j in 0..i {
+            let s = 0.5 * (a[(i, j)] + a[(j, i)]);
+            a[(i, j)] = s;
+            a[(j, i)] = s;
+        }
+    }
+    let eig = a.self_adjoint_eigen(Side::Lower).map_err(|e| {
+        TrackError::Modal(format!(
+            "eigen-solver failed on the component with rails {}: {e:?}",
+            lines.join(", ")
+        ))
+    })?;
+    let s = eig.S();
+    let u = eig.U();
+    let omega_max = 2.0 * std::f64::consts::PI * fmax;
+    let mu_min = 1.0 / (omega_max * omega_max);
+    // Eigenvalues ascending: the kept modes (μ ≥ μ_min) are the last ones; take them largest first.
+    let kept: Vec<usize> = (0..n).rev().filter(|&i| s[i] >= mu_min).collect();
+    let modes = kept.len();
+    let mut phi = Mat::<f64>::zeros(n, modes);
+    for (r, &i) in kept.iter().enumerate() {
+        for d in 0..n {
+            phi[(d, r)] = u[(d, i)];
+        }
+    }
+    solve_upper_triangular_in_place(l.transpose(), phi.as_mut(), par);
+    let mut frequencies = Vec::with_capacity(modes);
+    let mut omega = Vec::with_capacity(modes);
+    let mut ratios = Vec::with_capacity(modes);
+    let mut shapes = vec![0.0; n * modes];
+    let mut residual_max: f64 = 0.0;
+    let (mut col, mut kphi, mut mphi) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    for r in 0..modes {
+        for d in 0..n {
+            col[d] = phi[(d, r)];
+        }
+        m.multiply(&col, &mut mphi);
+        let modal_mass: f64 = col.iter().zip(&mphi).map(|(a, b)| a * b).sum();
+        let scale = 1.0 / modal_mass.sqrt();
+        k.multiply(&col, &mut kphi);
+        let modal_stiffness: f64 = col.iter().zip(&kphi).map(|(a, b)| a * b).sum();
+        // Rayleigh quotient of the (accurate) vector: the frequency of the mode.
+        let w2 = modal_stiffness / modal_mass;
+        let (mut res, mut norm) = (0.0, 0.0);
+        for d in 0..n {
+            res += (kphi[d] - w2 * mphi[d]).powi(2);
+            norm += kphi[d] * kphi[d];
+        }
+        let residual = (res / norm).sqrt();
+        if !(residual <= RESIDUAL_LIMIT) {
+            return Err(TrackError::Modal(format!(
+                "mode {} ({:.2} Hz) of the component with rails {}: residual ‖Kφ − ω²Mφ‖/‖Kφ‖ = {residual:.2e} above {RESIDUAL_LIMIT:e}",
+                r + 1,
+                w2.sqrt() / (2.0 * std::f64::consts::PI),
+                lines.join(", ")
+            )));
+        }
+        residual_max = residual_max.max(residual);
+        for d in 0..n {
+            shapes[d * modes + r] = col[d] * scale;
+        }
+        let w = w2.sqrt();
+        let f = w / (2.0 * std::f64::consts::PI);
+        omega.push(w);
+        frequencies.push(f);
+        ratios.push(damping(f));
+    }
+    Ok(ModalComponent {
+        frequencies,
+        omega,
+        damping: ratios,
+        shapes,
+        residual_max,
+    })
+}
