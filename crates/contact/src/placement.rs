@@ -30,6 +30,9 @@ pub struct PlacedRail {
     pub u_offset: f64,
     /// z = z_p + z_offset.
     pub z_offset: f64,
+    /// Velocity of the rail head (track y, z; m/s): a flexible track's vibration, subtracted from
+    /// the wheel's in the creepages (zero on rigid track).
+    pub velocity: [f64; 2],
 }
 
 impl PlacedRail {
@@ -99,6 +102,7 @@ impl PlacedRail {
             next: None,
             u_offset,
             z_offset,
+            velocity: [0.0; 2],
         }
     }
 

@@ -273,11 +273,13 @@ pub fn evaluate_wheel(
         ];
         let w = motion.angular_velocity;
         let spin_part = cross(w, arm);
-        // Velocity of the wheel's material point relative to the rail's (rigid rail at rest).
+        // Velocity of the wheel's material point relative to the rail's (at rest unless the
+        // track is flexible).
+        let rail_velocity = rails[g.rail].velocity;
         let v = [
             motion.speed + motion.velocity[0] + spin_part[0],
-            motion.velocity[1] + spin_part[1],
-            motion.velocity[2] + spin_part[2],
+            motion.velocity[1] + spin_part[1] - rail_velocity[0],
+            motion.velocity[2] + spin_part[2] - rail_velocity[1],
         ];
         let creepage = Creepages {
             xi: dot(v, e_x) / motion.speed,

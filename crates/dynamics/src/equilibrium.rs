@@ -34,9 +34,9 @@ pub fn static_equilibrium(
 ) -> Result<State, DynamicsError> {
     let vehicle = &system.vehicle;
     let layout = &vehicle.layout;
-    let n = vehicle.dof();
-    let mut q = vec![0.0; n];
-    let mut v = vec![0.0; n];
+    let nv = vehicle.dof();
+    let mut q = vec![0.0; system.dof()];
+    let mut v = vec![0.0; system.dof()];
     for b in 0..BOGIES_PER_CAR {
         q[layout.index(BodyId::Bogie(b)) + 1] = initial_lateral;
     }
@@ -44,6 +44,81 @@ pub fn static_equilibrium(
     let mut lowering = [0.0; WHEELSETS];
     let mut contact = WheelContact::default();
     let mut ws = stochrail_contact::ContactWorkspace::default();
+    // On flexible track the rails deflect under the wheel loads: settle the wheelsets on the
+    // rails, put the track in its static deflection under the contact forces (q_r = f_r / ω_r²),
+    // and settle again, until the deflection no longer changes.
+    let rounds = if system.flexible.is_some() { 6 } else { 1 };
+    let mut eval = system.evaluation();
+    for round in 0..rounds {
+        if round > 0 {
+            let change = static_track_deflection(system, &mut q, &v, &mut eval)?;
+            if change < 1e-9 {
+                break;
+            }
+        }
+        settle_wheelsets(
+            system,
+            initial_lateral,
+            &mut q,
+            &mut v,
+            &mut lowering,
+            (&mut contact, &mut ws),
+            load,
+        )?;
+    }
+    let mean = |a: &[f64]| a.iter().sum::<f64>() / a.len() as f64;
+    for b in 0..BOGIES_PER_CAR {
+        q[layout.index(BodyId::Bogie(b)) + 2] = mean(&lowering[2 * b..2 * b + 2]);
+    }
+    q[layout.index(BodyId::Carbody) + 2] = mean(&lowering);
+    let s = vehicle.series_elongations(&q[..nv]);
+    Ok(State { time: 0.0, q, v, s })
+}
+
+/// The static deflection of the track model under the contact forces of state `q` (rates `v`
+/// zero): sets the modal coordinates and returns the largest change of one of them.
+fn static_track_deflection(
+    system: &CoupledSystem,
+    q: &mut [f64],
+    v: &[f64],
+    eval: &mut crate::system::Evaluation,
+) -> Result<f64, DynamicsError> {
+    let Some(flex) = &system.flexible else {
+        return Ok(0.0);
+    };
+    let nv = system.vehicle.dof();
+    let s = system.vehicle.series_elongations(&q[..nv]);
+    system.evaluate(0.0, q, v, &s, eval)?;
+    let mut change: f64 = 0.0;
+    let mut k = nv;
+    for comp in &flex.model.components {
+        for r in 0..comp.modes() {
+            let w2 = comp.omega[r] * comp.omega[r];
+            let new = eval.flex.modal_force[k - nv] / w2;
+            change = change.max((new - q[k]).abs());
+            q[k] = new;
+            k += 1;
+        }
+    }
+    // Modal amplitudes are displacements times √(modal mass) (shapes ~ 0.05–0.1 /√kg): a change
+    // of 1e-9 is below 1e-10 m at the rail.
+    Ok(change)
+}
+
+/// Lowers and rolls each wheelset until its rails carry two equal static wheel loads, with pure
+/// rolling on the actual rolling radius (see the module comment).
+#[allow(clippy::too_many_arguments)]
+fn settle_wheelsets(
+    system: &CoupledSystem,
+    initial_lateral: f64,
+    q: &mut [f64],
+    v: &mut [f64],
+    lowering: &mut [f64; WHEELSETS],
+    (contact, ws): (&mut WheelContact, &mut stochrail_contact::ContactWorkspace),
+    load: f64,
+) -> Result<(), DynamicsError> {
+    let vehicle = &system.vehicle;
+    let layout = &vehicle.layout;
     for i in 0..WHEELSETS {
         let k = layout.index(BodyId::Wheelset(i));
         q[k + 1] = initial_lateral;
@@ -54,30 +129,32 @@ pub fn static_equilibrium(
         // that no creep force (whose vertical part tilts with the contact angle) is left over.
         for _pass in 0..2 {
             // The vertical contact force on each wheel for a lowering dz and a roll angle (no motion).
-            let mut wheel_loads =
-                |dz: f64, roll: f64, q: &mut [f64]| -> Result<([f64; 2], f64), DynamicsError> {
-                    q[k + 2] = dz;
-                    q[k + 3] = roll;
-                    let mut loads = [0.0; 2];
-                    let mut radius = 0.0;
-                    for side in 0..2 {
-                        let motion = system.wheel_motion(q, &v, i, &devs[side]);
-                        stochrail_contact::evaluate_wheel(
-                            &system.wheels[i][side],
-                            system.track.rails(side, mileage, &mut rail_buf, &mut slots),
-                            &motion,
-                            &stochrail_contact::ContactModel {
-                                damping: 0.0,
-                                ..system.contact
-                            },
-                            &mut ws,
-                            &mut contact,
-                        )?;
-                        loads[side] = contact.total[2];
-                        radius += primary_radius(&contact).unwrap_or(vehicle.wheel_radius());
-                    }
-                    Ok((loads, 0.5 * radius))
-                };
+            let mut wheel_loads = |dz: f64,
+                                   roll: f64,
+                                   q: &mut [f64]|
+             -> Result<([f64; 2], f64), DynamicsError> {
+                q[k + 2] = dz;
+                q[k + 3] = roll;
+                let mut loads = [0.0; 2];
+                let mut radius = 0.0;
+                for side in 0..2 {
+                    let motion = system.wheel_motion(q, v, i, &devs[side]);
+                    stochrail_contact::evaluate_wheel(
+                        &system.wheels[i][side],
+                        system.placed_rails(side, mileage, q, v, &[], &mut rail_buf, &mut slots),
+                        &motion,
+                        &stochrail_contact::ContactModel {
+                            damping: 0.0,
+                            ..system.contact
+                        },
+                        ws,
+                        contact,
+                    )?;
+                    loads[side] = contact.total[2];
+                    radius += primary_radius(contact).unwrap_or(vehicle.wheel_radius());
+                }
+                Ok((loads, 0.5 * radius))
+            };
             // For a roll angle, the height at which the rails carry the two static wheel loads
             // (bisection on the total load), and the wheel loads there.
             let mut settle = |roll: f64, q: &mut [f64]| -> Result<(f64, [f64; 2]), DynamicsError> {
@@ -107,8 +184,8 @@ pub fn static_equilibrium(
             // radii, and the suspension above it, being symmetric, loads both wheels alike.
             let imbalance = |l: [f64; 2]| l[0] - l[1];
             let (mut a, mut b) = (-0.003, 0.003);
-            let fa = imbalance(settle(a, &mut q)?.1);
-            if fa * imbalance(settle(b, &mut q)?.1) > 0.0 {
+            let fa = imbalance(settle(a, q)?.1);
+            if fa * imbalance(settle(b, q)?.1) > 0.0 {
                 return Err(DynamicsError::Input(format!(
                     "wheelset {}: no roll angle within ±3 mrad loads both wheels equally at lateral displacement {:.4} m",
                     i + 1,
@@ -117,28 +194,22 @@ pub fn static_equilibrium(
             }
             for _ in 0..50 {
                 let mid = 0.5 * (a + b);
-                if imbalance(settle(mid, &mut q)?.1) * fa > 0.0 {
+                if imbalance(settle(mid, q)?.1) * fa > 0.0 {
                     a = mid;
                 } else {
                     b = mid;
                 }
             }
             let roll = 0.5 * (a + b);
-            let (dz, _) = settle(roll, &mut q)?;
+            let (dz, _) = settle(roll, q)?;
             let x = [dz, roll];
-            let (_, radius) = wheel_loads(x[0], x[1], &mut q)?;
+            let (_, radius) = wheel_loads(x[0], x[1], q)?;
             lowering[i] = x[0];
             // Pure rolling on the actual rolling radius: V/r − V/r0 beyond the nominal spin.
             v[k + 4] = system.speed / radius - system.speed / vehicle.wheel_radius();
         }
     }
-    let mean = |a: &[f64]| a.iter().sum::<f64>() / a.len() as f64;
-    for b in 0..BOGIES_PER_CAR {
-        q[layout.index(BodyId::Bogie(b)) + 2] = mean(&lowering[2 * b..2 * b + 2]);
-    }
-    q[layout.index(BodyId::Carbody) + 2] = mean(&lowering);
-    let s = vehicle.series_elongations(&q);
-    Ok(State { time: 0.0, q, v, s })
+    Ok(())
 }
 
 /// Rolling radius of the patch carrying the largest normal force.

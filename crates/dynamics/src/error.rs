@@ -28,6 +28,9 @@ pub enum DynamicsError {
     /// The contact layer refused something.
     #[error(transparent)]
     Contact(#[from] ContactError),
+    /// The track model could not be built or reduced (the track crate's message).
+    #[error("{0}")]
+    Track(String),
     /// The vehicle description is unusable.
     #[error(transparent)]
     Vehicle(#[from] VehicleError),

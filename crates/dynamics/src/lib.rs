@@ -7,11 +7,14 @@
 //! * [`channels`]: output channels (DESIGN.md §2.6) at a fixed mileage pitch.
 //! * [`irregularity`]: rail deviations along the track (files, a cosine dip).
 //! * [`modes`]: linearised eigenmodes at a running speed.
+//! * [`flexible_track`]: the modal track model in the run (rail motion at the contacts,
+//!   generalised forces).
 //! * [`transitions`]: wheel-load transitions between rails (from a run; quasi-static).
 
 pub mod channels;
 pub mod equilibrium;
 pub mod error;
+pub mod flexible_track;
 pub mod irregularity;
 pub mod modes;
 pub mod run;
@@ -21,6 +24,7 @@ pub mod transitions;
 pub use channels::{Channel, ChannelRecorder, channel_set};
 pub use equilibrium::{State, static_equilibrium};
 pub use error::DynamicsError;
+pub use flexible_track::FlexibleTrack;
 pub use irregularity::Irregularities;
 pub use run::{RunFailure, RunResult, RunSettings, RunStatistics, simulate};
 pub use system::{CoupledSystem, PlainTrack, Track, TurnoutTrack};

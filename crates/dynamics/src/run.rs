@@ -199,8 +199,13 @@ fn check(
     };
     for (k, (q, v)) in state.q.iter().zip(&state.v).enumerate() {
         if !(q.is_finite() && v.is_finite()) {
+            let nv = system.vehicle.dof();
             return Err(diverged(
-                layout.describe(k),
+                if k < nv {
+                    layout.describe(k)
+                } else {
+                    format!("track mode {}", k - nv + 1)
+                },
                 if q.is_finite() { *v } else { *q },
                 "not finite",
             ));

@@ -14,6 +14,9 @@ use stochrail_vehicle::layout::BodyId;
 use stochrail_vehicle::{Vehicle, VehicleForces, WHEELSETS};
 
 use crate::error::DynamicsError;
+use crate::flexible_track::{
+    FlexibleBuffers, FlexibleTrack, RailBasis, modal_acceleration, rail_point_motion,
+};
 use crate::irregularity::{Irregularities, RailDeviation};
 
 /// Rigid plain track: one rail per side, with irregularities.
@@ -150,6 +153,9 @@ pub struct CoupledSystem {
     /// Mileage of the reference frame's origin at t = 0 (m): wheelset 1 starts at
     /// `origin + x_ws1`.
     pub origin: f64,
+    /// The flexible track (modal model), `None` for rigid rails. Its modal coordinates follow
+    /// the vehicle's in the state vectors.
+    pub flexible: Option<FlexibleTrack>,
 }
 
 /// Buffers and results of one evaluation (reused; no allocation once warmed up).
@@ -169,6 +175,8 @@ pub struct Evaluation {
     pub rails: Vec<[Vec<PlacedRail>; 2]>,
     /// Index of each of those rails among the side's rail names.
     pub rail_slots: Vec<[Vec<usize>; 2]>,
+    /// Buffers of the flexible track (empty on rigid track).
+    pub flex: FlexibleBuffers,
     forces: VehicleForces,
     contact_ws: ContactWorkspace,
 }
@@ -213,13 +221,25 @@ impl CoupledSystem {
             contact,
             speed,
             origin,
+            flexible: None,
         })
+    }
+
+    /// Runs on the flexible track `flexible` instead of rigid rails.
+    pub fn with_flexible_track(mut self, flexible: FlexibleTrack) -> Self {
+        self.flexible = Some(flexible);
+        self
+    }
+
+    /// Number of coordinates: the vehicle's, then the track's modal coordinates.
+    pub fn dof(&self) -> usize {
+        self.vehicle.dof() + self.flexible.as_ref().map_or(0, |f| f.modes())
     }
 
     /// A fresh evaluation buffer.
     pub fn evaluation(&self) -> Evaluation {
         Evaluation {
-            acceleration: vec![0.0; self.vehicle.dof()],
+            acceleration: vec![0.0; self.dof()],
             rates: vec![0.0; self.vehicle.internal_states()],
             wheels: (0..WHEELSETS)
                 .map(|_| [WheelContact::default(), WheelContact::default()])
@@ -228,6 +248,21 @@ impl CoupledSystem {
             mileage: vec![0.0; WHEELSETS],
             rails: (0..WHEELSETS).map(|_| [Vec::new(), Vec::new()]).collect(),
             rail_slots: (0..WHEELSETS).map(|_| [Vec::new(), Vec::new()]).collect(),
+            flex: match &self.flexible {
+                None => FlexibleBuffers::default(),
+                Some(f) => FlexibleBuffers {
+                    modal_force: vec![0.0; f.modes()],
+                    last_contact_y: (0..WHEELSETS)
+                        .map(|_| {
+                            [
+                                vec![f64::NAN; f.line_of[0].len()],
+                                vec![f64::NAN; f.line_of[1].len()],
+                            ]
+                        })
+                        .collect(),
+                    basis: (0..WHEELSETS).map(|_| [Vec::new(), Vec::new()]).collect(),
+                },
+            },
             forces: self.vehicle.zero_forces(),
             contact_ws: ContactWorkspace::default(),
         }
@@ -282,6 +317,109 @@ impl CoupledSystem {
         }
     }
 
+    /// The rails under wheel `side` of wheelset `i` at `mileage`: rigid, or on flexible track
+    /// translated by the rail's motion at the last contact point (`last_y`, track y per slot;
+    /// NaN = the head centre) and given its velocity there, from the modal coordinates at the end
+    /// of `q`, `v`. Written to `buf` where they have to be copied or moved.
+    #[allow(clippy::too_many_arguments)]
+    pub fn placed_rails<'a>(
+        &'a self,
+        side: usize,
+        mileage: f64,
+        q: &[f64],
+        v: &[f64],
+        last_y: &[f64],
+        buf: &'a mut Vec<PlacedRail>,
+        slots: &mut Vec<usize>,
+    ) -> &'a [PlacedRail] {
+        let Some(flex) = &self.flexible else {
+            return self.track.rails(side, mileage, buf, slots);
+        };
+        match &self.track {
+            Track::Plain(t) => {
+                buf.clear();
+                buf.extend(t.sides[side].iter().cloned());
+                slots.clear();
+                slots.extend(0..t.sides[side].len());
+            }
+            Track::Turnout(t) => {
+                let s = if side == 0 { Side::Left } else { Side::Right };
+                t.turnout.rails_at(s, mileage, buf, slots);
+            }
+        }
+        let nv = self.vehicle.dof();
+        let model = &flex.model;
+        for (rail, &slot) in buf.iter_mut().zip(slots.iter()) {
+            let li = flex.line_of[side][slot];
+            let line = &model.structure.lines[li];
+            let axis = line.axis_y_at(mileage);
+            let y = last_y
+                .get(slot)
+                .copied()
+                .filter(|y| y.is_finite())
+                .unwrap_or(axis);
+            if let Some((u, vel)) = rail_point_motion(
+                model,
+                li,
+                mileage,
+                y - axis,
+                line.section.axis_below_top,
+                &q[nv..],
+                &v[nv..],
+            ) {
+                rail.u_offset += rail.side.sign() * u[0];
+                rail.z_offset += u[1];
+                rail.velocity = vel;
+            }
+        }
+        buf
+    }
+
+    /// The hot-path form of [`Self::placed_rails`] on flexible track: also evaluates the modes at
+    /// each rail point into `basis`, for the generalised forces after the contact.
+    #[allow(clippy::too_many_arguments)]
+    fn flexible_rails(
+        &self,
+        flex: &FlexibleTrack,
+        side: usize,
+        mileage: f64,
+        (p, pdot): (&[f64], &[f64]),
+        (last_y, basis): (&[f64], &mut Vec<RailBasis>),
+        buf: &mut Vec<PlacedRail>,
+        slots: &mut Vec<usize>,
+    ) {
+        match &self.track {
+            Track::Plain(t) => {
+                buf.clear();
+                buf.extend(t.sides[side].iter().cloned());
+                slots.clear();
+                slots.extend(0..t.sides[side].len());
+            }
+            Track::Turnout(t) => {
+                let s = if side == 0 { Side::Left } else { Side::Right };
+                t.turnout.rails_at(s, mileage, buf, slots);
+            }
+        }
+        if basis.len() < buf.len() {
+            basis.resize(buf.len(), RailBasis::default());
+        }
+        let model = &flex.model;
+        for ((rail, &slot), b) in buf.iter_mut().zip(slots.iter()).zip(basis.iter_mut()) {
+            let li = flex.line_of[side][slot];
+            b.fill(model, li, mileage);
+            if !b.valid {
+                continue;
+            }
+            let line = &model.structure.lines[li];
+            let axis = line.axis_y_at(mileage);
+            let y = Some(last_y[slot]).filter(|y| y.is_finite()).unwrap_or(axis);
+            let (u, vel) = b.motion(y - axis, line.section.axis_below_top, p, pdot);
+            rail.u_offset += rail.side.sign() * u[0];
+            rail.z_offset += u[1];
+            rail.velocity = vel;
+        }
+    }
+
     /// Evaluates the accelerations, internal rates and wheel contacts at time `t` for coordinates
     /// `q`, velocities `v` and internal states `s`.
     pub fn evaluate(
@@ -292,7 +430,9 @@ impl CoupledSystem {
         s: &[f64],
         out: &mut Evaluation,
     ) -> Result<(), DynamicsError> {
-        self.vehicle.forces(q, v, s, &mut out.forces);
+        let nv = self.vehicle.dof();
+        self.vehicle.forces(&q[..nv], &v[..nv], s, &mut out.forces);
+        out.flex.modal_force.iter_mut().for_each(|f| *f = 0.0);
         let f = &mut out.forces.generalized;
         let jy = self.vehicle.parameters.wheelset.inertia[1];
         let r0 = self.vehicle.wheel_radius();
@@ -305,12 +445,29 @@ impl CoupledSystem {
                 out.deviation[i][side] = dev;
                 let motion = self.wheel_motion(q, v, i, &dev);
                 let contact = &mut out.wheels[i][side];
-                let rails = self.track.rails(
-                    side,
-                    mileage,
-                    &mut out.rails[i][side],
-                    &mut out.rail_slots[i][side],
-                );
+                let rails = match &self.flexible {
+                    None => self.track.rails(
+                        side,
+                        mileage,
+                        &mut out.rails[i][side],
+                        &mut out.rail_slots[i][side],
+                    ),
+                    Some(flex) => {
+                        self.flexible_rails(
+                            flex,
+                            side,
+                            mileage,
+                            (&q[nv..], &v[nv..]),
+                            (
+                                &out.flex.last_contact_y[i][side],
+                                &mut out.flex.basis[i][side],
+                            ),
+                            &mut out.rails[i][side],
+                            &mut out.rail_slots[i][side],
+                        );
+                        &out.rails[i][side]
+                    }
+                };
                 evaluate_wheel(
                     &self.wheels[i][side],
                     rails,
@@ -337,6 +494,30 @@ impl CoupledSystem {
                     f[k + 4] += m[1] + p.creep.mz * p.normal[1];
                     f[k + 5] += m[2] + p.creep.mz * p.normal[2];
                 }
+                if let Some(flex) = &self.flexible {
+                    // The reaction on the rail, at the contact point, onto the modes.
+                    let slots = &out.rail_slots[i][side];
+                    for p in &contact.patches {
+                        if p.normal_force <= 0.0 {
+                            continue;
+                        }
+                        let k = p.geometry.rail;
+                        let basis = &out.flex.basis[i][side][k];
+                        if !basis.valid {
+                            continue;
+                        }
+                        let line = &flex.model.structure.lines[flex.line_of[side][slots[k]]];
+                        let dy = p.position[1] - line.axis_y_at(mileage);
+                        let dz = p.position[2] + line.section.axis_below_top;
+                        basis.add_force(
+                            dy,
+                            dz,
+                            [-p.force[1], -p.force[2]],
+                            &mut out.flex.modal_force,
+                        );
+                        out.flex.last_contact_y[i][side][slots[k]] = p.position[1];
+                    }
+                }
             }
             // Gyroscopic coupling of the spinning wheelset: with H = J_y Ω along the yawed, rolled
             // axle, dH/dt adds J_y Ω ψ̇ to the roll equation and −J_y Ω φ̇ to the yaw equation.
@@ -349,6 +530,15 @@ impl CoupledSystem {
             *a = fk / m;
         }
         out.rates.copy_from_slice(&out.forces.internal_rates);
+        if let Some(flex) = &self.flexible {
+            modal_acceleration(
+                &flex.model,
+                &q[nv..],
+                &v[nv..],
+                &out.flex.modal_force,
+                &mut out.acceleration[nv..],
+            );
+        }
         Ok(())
     }
 }

@@ -347,6 +347,7 @@ impl Turnout {
                 next: at.next.map(|(t, w)| (t.clone(), w)),
                 u_offset: self.u_offset + at.shift,
                 z_offset: self.z_offset,
+                velocity: [0.0; 2],
             });
             names.push(
                 self.rail_names[si]

@@ -137,6 +137,40 @@ impl ModalModel {
     }
 }
 
+/// Eigenvalues (ascending) and eigenvectors of the symmetric `a` (lower triangle read). The
+/// tridiagonal problem is solved by the implicit QR algorithm, not by divide and conquer: faer's
+/// divide and conquer left residuals ‖Ax − μx‖ ≈ 2e-11‖A‖, which the inverse formulation turns into
+/// mode residuals above 1e-8 for the high modes (measured on the plain-track model).
+fn symmetric_eigen(
+    a: faer::MatRef<'_, f64>,
+    par: Par,
+) -> Result<(Vec<f64>, Mat<f64>), faer::linalg::evd::EvdError> {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::evd::{
+        ComputeEigenvectors, SelfAdjointEvdParams, self_adjoint_evd, self_adjoint_evd_scratch,
+    };
+    let n = a.nrows();
+    let mut params: SelfAdjointEvdParams = faer::Auto::<f64>::auto();
+    params.recursion_threshold = usize::MAX;
+    let mut buf = MemBuffer::new(self_adjoint_evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::Yes,
+        par,
+        params.into(),
+    ));
+    let mut s = faer::Col::<f64>::zeros(n);
+    let mut u = Mat::<f64>::zeros(n, n);
+    self_adjoint_evd(
+        a,
+        s.as_mut().as_diagonal_mut(),
+        Some(u.as_mut()),
+        par,
+        MemStack::new(&mut buf),
+        params.into(),
+    )?;
+    Ok(((0..n).map(|i| s[i]).collect(), u))
+}
+
 /// Dense copy of a sparse symmetric matrix.
 fn dense(a: &SymmetricMatrix) -> Mat<f64> {
     let mut m = Mat::<f64>::zeros(a.n, a.n);
@@ -163,7 +197,15 @@ fn reduce_component(
         .map(|l| l.name.as_str())
         .collect();
     let par = Par::rayon(MODAL_THREADS);
-    let kd = dense(&k);
+    // Jacobi scaling D = diag(K)^(-1/2): rotations and translations, beams and pads, on one
+    // scale before the factorisation (the problem is the same, φ = D φ̃).
+    let scale: Vec<f64> = (0..n).map(|d| 1.0 / k.get(d, d).sqrt()).collect();
+    let mut kd = dense(&k);
+    for i in 0..n {
+        for j in 0..n {
+            kd[(i, j)] *= scale[i] * scale[j];
+        }
+    }
     let llt = kd.llt(Side::Lower).map_err(|_| {
         TrackError::Modal(format!(
             "the stiffness matrix of the component with rails {} ({n} DOFs) is not positive definite: a DOF is not restrained",
@@ -173,6 +215,11 @@ fn reduce_component(
     let l = llt.L();
     // A = L⁻¹ M L⁻ᵀ = L⁻¹ (L⁻¹ M)ᵀ, M symmetric.
     let mut x = dense(&m);
+    for i in 0..n {
+        for j in 0..n {
+            x[(i, j)] *= scale[i] * scale[j];
+        }
+    }
     solve_lower_triangular_in_place(l, x.as_mut(), par);
     let mut a = x.transpose().to_owned();
     solve_lower_triangular_in_place(l, a.as_mut(), par);
@@ -184,14 +231,12 @@ fn reduce_component(
             a[(j, i)] = s;
         }
     }
-    let eig = a.self_adjoint_eigen(Side::Lower).map_err(|e| {
+    let (s, u) = symmetric_eigen(a.as_ref(), par).map_err(|e| {
         TrackError::Modal(format!(
             "eigen-solver failed on the component with rails {}: {e:?}",
             lines.join(", ")
         ))
     })?;
-    let s = eig.S();
-    let u = eig.U();
     let omega_max = 2.0 * std::f64::consts::PI * fmax;
     let mu_min = 1.0 / (omega_max * omega_max);
     // Eigenvalues ascending: the kept modes (μ ≥ μ_min) are the last ones; take them largest first.
@@ -204,6 +249,11 @@ fn reduce_component(
         }
     }
     solve_upper_triangular_in_place(l.transpose(), phi.as_mut(), par);
+    for d in 0..n {
+        for r in 0..modes {
+            phi[(d, r)] *= scale[d];
+        }
+    }
     let mut frequencies = Vec::with_capacity(modes);
     let mut omega = Vec::with_capacity(modes);
     let mut ratios = Vec::with_capacity(modes);

@@ -243,6 +243,28 @@ impl TrackStructure {
             message: format!("[structure] {message}"),
         };
         let h = file.element_length_m;
+        // Rail bodies entirely outside the model's range (a window of a turnout) are left out,
+        // and with them their links.
+        let mut window = file.clone();
+        window.lines.retain(|l| {
+            let a = l.from_m.unwrap_or(file.from_m).max(file.from_m);
+            let b = l.to_m.unwrap_or(file.to_m).min(file.to_m);
+            b - a > 1e-9
+        });
+        window.links.retain(|k| {
+            k.lines
+                .iter()
+                .all(|n| window.lines.iter().any(|l| l.line == *n))
+                && k.to_m >= file.from_m
+                && k.from_m <= file.to_m
+        });
+        if window.lines.is_empty() {
+            return Err(invalid(format!(
+                "no rail body inside the model [{}, {}] m",
+                file.from_m, file.to_m
+            )));
+        }
+        let file = &window;
         let grid = |x: f64| ((x - file.sleeper_origin_m) / h).round();
         // Nodes on the global grid x = origin + k h.
         struct Pending {
@@ -260,12 +282,7 @@ impl TrackStructure {
             let kmax = ((file.to_m - file.sleeper_origin_m) / h + 1e-9).floor() as i64;
             let k0 = (((a - file.sleeper_origin_m) / h + 1e-9).floor() as i64).max(kmin);
             let k1 = (((b - file.sleeper_origin_m) / h - 1e-9).ceil() as i64).min(kmax);
-            if k1 <= k0 {
-                return Err(invalid(format!(
-                    "line {}: shorter than one element inside the model [{}, {}] m",
-                    l.line, file.from_m, file.to_m
-                )));
-            }
+            let k1 = k1.max(k0 + 1);
             pending.push(Pending {
                 x0: file.sleeper_origin_m + k0 as f64 * h,
                 k0,
@@ -534,7 +551,8 @@ impl TrackStructure {
                     });
                 }
             }
-            if count == 0 {
+            let inside = link.from_m >= file.from_m && link.to_m <= file.to_m;
+            if count == 0 && inside {
                 return Err(invalid(format!(
                     "links[{k}] ({}): {} and {} share no sleeper in [{}, {}] m",
                     link.kind, link.lines[0], link.lines[1], link.from_m, link.to_m

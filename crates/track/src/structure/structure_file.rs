@@ -337,8 +337,11 @@ impl StructureFile {
                     l.section
                 ));
             }
-            let (a, b) = (l.from_m.unwrap_or(self.from_m), l.to_m.unwrap_or(self.to_m));
-            if !(a.is_finite() && b.is_finite() && b - a >= self.element_length_m) {
+            let (a, b) = (
+                l.from_m.unwrap_or(f64::NEG_INFINITY),
+                l.to_m.unwrap_or(f64::INFINITY),
+            );
+            if a.is_nan() || b.is_nan() || b - a < self.element_length_m {
                 return bad(format!(
                     "lines[{k}] ({}): from_m = {a}, to_m = {b}: expected at least one element",
                     l.line
