@@ -35,6 +35,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => cli::simulate::run(args),
         Command::Vehicle(c) => cli::vehicle::run(c),
         Command::Turnout(c) => cli::turnout::run(c),
+        Command::Track(c) => cli::track::run(c),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

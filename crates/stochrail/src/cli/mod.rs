@@ -11,6 +11,8 @@ pub mod points;
 pub mod profile;
 pub mod profile_source;
 pub mod simulate;
+pub mod track;
+pub mod track_model;
 pub mod turnout;
 pub mod vehicle;
 
@@ -42,6 +44,9 @@ pub enum Command {
     Profile(profile::ProfileCommand),
     /// One deterministic run of the car on plain track: channels along the mileage (NetCDF, CSV).
     Simulate(simulate::SimulateArgs),
+    /// The flexible track model: modes, receptance, static stiffness.
+    #[command(subcommand)]
+    Track(track::TrackCommand),
     /// The turnout: quasi-static wheel-load transitions, views of its rails.
     #[command(subcommand)]
     Turnout(turnout::TurnoutCommand),

@@ -22,6 +22,7 @@ use stochrail_track::{
 };
 
 use super::car_on_track::{CarArgs, CarOnTrack};
+use super::track_model::{ModelArgs, flexible_track_for};
 use crate::io::atomic::write_atomically;
 use crate::io::irregularities_csv::read_irregularities_csv;
 use crate::io::run_channels::{write_channels_csv, write_channels_netcdf};
@@ -33,7 +34,7 @@ use crate::plot::{LinePlot, Series, SeriesStyle, write_line_plot};
 pub enum TrackKind {
     /// Rigid track: rails fixed in space except for their irregularities.
     Rigid,
-    /// Flexible track by modal superposition (not available yet).
+    /// Flexible track: Timoshenko rails on pads and baseplates, by modal superposition.
     Flexible,
 }
 
@@ -65,6 +66,11 @@ pub struct SimulateArgs {
     pub start: Option<f64>,
     #[command(flatten)]
     pub car: CarArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Modal cut-off of the flexible track (Hz) [default: the track description's, 2000 Hz].
+    #[arg(long, value_name = "HZ")]
+    pub fmax: Option<f64>,
     /// Distance run by wheelset 1 (m) [default: 200; 150 on a turnout, so that the whole car
     /// passes the crossing].
     #[arg(long, value_name = "M")]
@@ -180,6 +186,8 @@ struct Simulation {
     pitch_m: f64,
     plot: bool,
     out: PathBuf,
+    /// The flexible track model (hash, modes, cut-off), filled once it is built.
+    track_model: Option<serde_json::Value>,
 }
 
 fn as_text<S: serde::Serializer>(v: &SectionInterpolation, s: S) -> Result<S::Ok, S::Error> {
@@ -324,15 +332,13 @@ fn resolve(args: &SimulateArgs) -> Result<Simulation> {
             .unwrap_or(RunSettings::default().pitch),
         plot: args.plot || file.plot,
         out,
+        track_model: None,
     })
 }
 
 /// Runs `stochrail simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let sim = resolve(args)?;
-    if sim.track == TrackKind::Flexible {
-        bail!("--track flexible: the flexible track is not available yet; use --track rigid");
-    }
+    let mut sim = resolve(args)?;
     if !(sim.length_m.is_finite() && sim.length_m > 0.0 && sim.length_m <= 100_000.0) {
         bail!("--length {}: expected metres in (0, 100000]", sim.length_m);
     }
@@ -380,6 +386,32 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         )?,
     }
     .start_at(sim.start_m);
+    let system = if sim.track == TrackKind::Flexible {
+        // The model must carry every wheelset over the whole run.
+        let layout = &system.vehicle.layout;
+        let behind = (0..stochrail_vehicle::WHEELSETS)
+            .map(|i| layout.wheelset_x(i) - layout.wheelset_x(0))
+            .fold(0.0, f64::min);
+        let range = (sim.start_m + behind - 5.0, sim.start_m + sim.length_m + 5.0);
+        let flex = flexible_track_for(&system, &args.model, args.fmax, range)?;
+        let model = &flex.model;
+        sim.track_model = Some(serde_json::json!({
+            "hash": model.hash,
+            "modes": model.modes(),
+            "fmax_hz": model.fmax,
+            "dofs": model.structure.dofs,
+            "rails": model.structure.lines.iter().map(|l| &l.name).collect::<Vec<_>>(),
+            "baseplates": model.structure.plates.len(),
+            "range_m": [
+                model.structure.lines.iter().map(|l| l.x0).fold(f64::INFINITY, f64::min),
+                model.structure.lines.iter().map(|l| l.x_end()).fold(f64::NEG_INFINITY, f64::max),
+            ],
+            "reduction_s": model.seconds,
+        }));
+        system.with_flexible_track(flex)
+    } else {
+        system
+    };
     std::fs::create_dir_all(&sim.out)
         .with_context(|| format!("{}: cannot create the output folder", sim.out.display()))?;
     let settings = RunSettings {
