@@ -213,6 +213,15 @@ fn reduce_component(
         ))
     })?;
     let l = llt.L();
+    // With the Jacobi scaling every diagonal entry is 1: a pivot that lost most of it means a
+    // (numerically) unrestrained DOF, which rounding alone may leave slightly positive.
+    if let Some(d) = (0..n).find(|&d| l[(d, d)] * l[(d, d)] < 1e-10) {
+        let global = structure.components[c].dofs[d];
+        return Err(TrackError::Modal(format!(
+            "the stiffness matrix of the component with rails {} ({n} DOFs) is not positive definite (numerically singular at DOF {global}): a DOF is not restrained",
+            lines.join(", ")
+        )));
+    }
     // A = L⁻¹ M L⁻ᵀ = L⁻¹ (L⁻¹ M)ᵀ, M symmetric.
     let mut x = dense(&m);
     for i in 0..n {
