@@ -29,6 +29,11 @@ pub struct FlexibleTrack {
     /// For each side and each rail slot of the side (plain track: slot 0; turnout: the index in
     /// the side's rail names), the beam line.
     pub line_of: [Vec<usize>; 2],
+    /// The mode shapes of each component in single precision, same layout as
+    /// `ModalComponent::shapes`: the hot path reads these (half the memory traffic; the rail
+    /// displacement is a sum of ~2000 terms of ~1e-3 m, so 7 digits per term leave it accurate to
+    /// ~1e-10 m).
+    pub shapes32: Vec<Vec<f32>>,
 }
 
 impl FlexibleTrack {
@@ -46,7 +51,16 @@ impl FlexibleTrack {
                 line_of[side].push(li);
             }
         }
-        Ok(Self { model, line_of })
+        let shapes32 = model
+            .components
+            .iter()
+            .map(|c| c.shapes.iter().map(|&v| v as f32).collect())
+            .collect();
+        Ok(Self {
+            model,
+            line_of,
+            shapes32,
+        })
     }
 
     /// The flexible model of plain track `track` (one rail per side, the model's range and mesh
@@ -135,26 +149,10 @@ pub struct RailBasis {
     pub twist: Vec<f64>,
 }
 
-/// Dot product with four accumulators, so that it vectorises.
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
-        for k in 0..4 {
-            acc[k] += x[k] * y[k];
-        }
-    }
-    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for (x, y) in ra.iter().zip(rb) {
-        s += x * y;
-    }
-    s
-}
-
 impl RailBasis {
     /// Evaluates the modes at line `li`, position `x`; `valid = false` outside the line.
-    pub fn fill(&mut self, model: &ModalModel, li: usize, x: f64) {
+    pub fn fill(&mut self, flex: &FlexibleTrack, li: usize, x: f64) {
+        let model = &flex.model;
         let s = &model.structure;
         let Some(ip) = s.interpolation(li, x) else {
             self.valid = false;
@@ -162,28 +160,31 @@ impl RailBasis {
         };
         let c = s.lines[li].component;
         self.offset = model.mode_offset(c);
-        let comp = &model.components[c];
-        let m = comp.modes();
+        let m = model.components[c].modes();
+        let shapes = &flex.shapes32[c];
         for v in [&mut self.lateral, &mut self.vertical, &mut self.twist] {
             v.clear();
             v.resize(m, 0.0);
         }
-        let row = |j: usize| comp.row(s.dof_component[ip.dofs[j]].1);
-        for j in 0..4 {
-            let (r, w) = (row(j), ip.lateral[j]);
-            self.lateral
-                .iter_mut()
-                .zip(r)
-                .for_each(|(a, b)| *a += w * b);
-            let (r, w) = (row(4 + j), ip.vertical[j]);
-            self.vertical
-                .iter_mut()
-                .zip(r)
-                .for_each(|(a, b)| *a += w * b);
-        }
-        for j in 0..2 {
-            let (r, w) = (row(8 + j), ip.twist[j]);
-            self.twist.iter_mut().zip(r).for_each(|(a, b)| *a += w * b);
+        let row = |j: usize| {
+            let d = s.dof_component[ip.dofs[j]].1;
+            &shapes[d * m..(d + 1) * m]
+        };
+        // One pass per output vector (four rows fused), so each is written once.
+        let fused4 = |out: &mut Vec<f64>, first: usize, w: &[f64; 4]| {
+            let (r0, r1, r2, r3) = (row(first), row(first + 1), row(first + 2), row(first + 3));
+            for ((((o, a), b), c), d) in out.iter_mut().zip(r0).zip(r1).zip(r2).zip(r3) {
+                *o = w[0] * f64::from(*a)
+                    + w[1] * f64::from(*b)
+                    + w[2] * f64::from(*c)
+                    + w[3] * f64::from(*d);
+            }
+        };
+        fused4(&mut self.lateral, 0, &ip.lateral);
+        fused4(&mut self.vertical, 4, &ip.vertical);
+        let (r0, r1) = (row(8), row(9));
+        for ((o, a), b) in self.twist.iter_mut().zip(r0).zip(r1) {
+            *o = ip.twist[0] * f64::from(*a) + ip.twist[1] * f64::from(*b);
         }
         self.valid = true;
     }
@@ -195,16 +196,33 @@ impl RailBasis {
             &p[self.offset..self.offset + m],
             &pdot[self.offset..self.offset + m],
         );
-        let (l, v, t) = (
-            dot(&self.lateral, p),
-            dot(&self.vertical, p),
-            dot(&self.twist, p),
-        );
-        let (ld, vd, td) = (
-            dot(&self.lateral, pdot),
-            dot(&self.vertical, pdot),
-            dot(&self.twist, pdot),
-        );
+        // The six dot products in one pass, four lanes each (so it vectorises).
+        let mut acc = [[0.0f64; 4]; 6];
+        let n4 = m - m % 4;
+        for k in (0..n4).step_by(4) {
+            for lane in 0..4 {
+                let r = k + lane;
+                let (a, b, c) = (self.lateral[r], self.vertical[r], self.twist[r]);
+                let (x, y) = (p[r], pdot[r]);
+                acc[0][lane] += a * x;
+                acc[1][lane] += b * x;
+                acc[2][lane] += c * x;
+                acc[3][lane] += a * y;
+                acc[4][lane] += b * y;
+                acc[5][lane] += c * y;
+            }
+        }
+        let mut sum = acc.map(|a| (a[0] + a[1]) + (a[2] + a[3]));
+        for r in n4..m {
+            let (a, b, c) = (self.lateral[r], self.vertical[r], self.twist[r]);
+            sum[0] += a * p[r];
+            sum[1] += b * p[r];
+            sum[2] += c * p[r];
+            sum[3] += a * pdot[r];
+            sum[4] += b * pdot[r];
+            sum[5] += c * pdot[r];
+        }
+        let [l, v, t, ld, vd, td] = sum;
         ([l - dz * t, v + dy * t], [ld - dz * td, vd + dy * td])
     }
 
@@ -222,79 +240,6 @@ impl RailBasis {
             *fr += gl * l + gv * v + gt * t;
         }
     }
-}
-
-/// The displacement and velocity (track y, z) of the point at (dy, dz) from the axis of line
-/// `li` at `x`, from modal coordinates `p` and rates `pdot` (this component's slice found by the
-/// caller through `mode_offset`). `None` outside the line.
-pub fn rail_point_motion(
-    model: &ModalModel,
-    li: usize,
-    x: f64,
-    dy: f64,
-    dz: f64,
-    p: &[f64],
-    pdot: &[f64],
-) -> Option<([f64; 2], [f64; 2])> {
-    let s = &model.structure;
-    let ip = s.interpolation(li, x)?;
-    let c = s.lines[li].component;
-    let offset = model.mode_offset(c);
-    let comp = &model.components[c];
-    let m = comp.modes();
-    let (p, pdot) = (&p[offset..offset + m], &pdot[offset..offset + m]);
-    let (wy, wz) = ip.weights(dy, dz);
-    let (mut u, mut v) = ([0.0; 2], [0.0; 2]);
-    for (j, &d) in ip.dofs.iter().enumerate() {
-        if wy[j] == 0.0 && wz[j] == 0.0 {
-            continue;
-        }
-        let row = comp.row(s.dof_component[d].1);
-        let (mut dj, mut vj) = (0.0, 0.0);
-        for ((phi, a), b) in row.iter().zip(p).zip(pdot) {
-            dj += phi * a;
-            vj += phi * b;
-        }
-        u[0] += wy[j] * dj;
-        u[1] += wz[j] * dj;
-        v[0] += wy[j] * vj;
-        v[1] += wz[j] * vj;
-    }
-    Some((u, v))
-}
-
-/// Adds to `modal_force` the generalised forces of a force `force` (track y, z; N, acting on the
-/// rail) at the point (dy, dz) from the axis of line `li` at `x`. Returns false outside the line.
-pub fn add_rail_force(
-    model: &ModalModel,
-    li: usize,
-    x: f64,
-    dy: f64,
-    dz: f64,
-    force: [f64; 2],
-    modal_force: &mut [f64],
-) -> bool {
-    let s = &model.structure;
-    let Some(ip) = s.interpolation(li, x) else {
-        return false;
-    };
-    let c = s.lines[li].component;
-    let offset = model.mode_offset(c);
-    let comp = &model.components[c];
-    let m = comp.modes();
-    let f = &mut modal_force[offset..offset + m];
-    let (wy, wz) = ip.weights(dy, dz);
-    for (j, &d) in ip.dofs.iter().enumerate() {
-        let g = wy[j] * force[0] + wz[j] * force[1];
-        if g == 0.0 {
-            continue;
-        }
-        let row = comp.row(s.dof_component[d].1);
-        for (fr, phi) in f.iter_mut().zip(row) {
-            *fr += g * phi;
-        }
-    }
-    true
 }
 
 /// Modal accelerations: p̈ = f − 2ζω ṗ − ω² p for every mode.

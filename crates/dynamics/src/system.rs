@@ -14,9 +14,7 @@ use stochrail_vehicle::layout::BodyId;
 use stochrail_vehicle::{Vehicle, VehicleForces, WHEELSETS};
 
 use crate::error::DynamicsError;
-use crate::flexible_track::{
-    FlexibleBuffers, FlexibleTrack, RailBasis, modal_acceleration, rail_point_motion,
-};
+use crate::flexible_track::{FlexibleBuffers, FlexibleTrack, RailBasis, modal_acceleration};
 use crate::irregularity::{Irregularities, RailDeviation};
 
 /// Rigid plain track: one rail per side, with irregularities.
@@ -349,8 +347,13 @@ impl CoupledSystem {
         }
         let nv = self.vehicle.dof();
         let model = &flex.model;
+        let mut basis = RailBasis::default();
         for (rail, &slot) in buf.iter_mut().zip(slots.iter()) {
             let li = flex.line_of[side][slot];
+            basis.fill(flex, li, mileage);
+            if !basis.valid {
+                continue;
+            }
             let line = &model.structure.lines[li];
             let axis = line.axis_y_at(mileage);
             let y = last_y
@@ -358,19 +361,10 @@ impl CoupledSystem {
                 .copied()
                 .filter(|y| y.is_finite())
                 .unwrap_or(axis);
-            if let Some((u, vel)) = rail_point_motion(
-                model,
-                li,
-                mileage,
-                y - axis,
-                line.section.axis_below_top,
-                &q[nv..],
-                &v[nv..],
-            ) {
-                rail.u_offset += rail.side.sign() * u[0];
-                rail.z_offset += u[1];
-                rail.velocity = vel;
-            }
+            let (u, vel) = basis.motion(y - axis, line.section.axis_below_top, &q[nv..], &v[nv..]);
+            rail.u_offset += rail.side.sign() * u[0];
+            rail.z_offset += u[1];
+            rail.velocity = vel;
         }
         buf
     }
@@ -406,7 +400,7 @@ impl CoupledSystem {
         let model = &flex.model;
         for ((rail, &slot), b) in buf.iter_mut().zip(slots.iter()).zip(basis.iter_mut()) {
             let li = flex.line_of[side][slot];
-            b.fill(model, li, mileage);
+            b.fill(flex, li, mileage);
             if !b.valid {
                 continue;
             }

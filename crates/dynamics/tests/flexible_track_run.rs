@@ -49,7 +49,7 @@ fn generalised_forces_and_rail_motion_satisfy_the_virtual_work_identity() {
     for trial in 0..40 {
         let li = trial % 2;
         let x = -20.0 + 30.0 * (rnd() + 0.5);
-        basis.fill(model, li, x);
+        basis.fill(flex, li, x);
         assert!(basis.valid);
         let q: Vec<f64> = (0..n).map(|_| 1e-3 * rnd()).collect();
         let (dy, dz) = (0.04 * rnd(), 0.095 + 0.01 * rnd());
@@ -112,22 +112,15 @@ fn equilibrium_deflection_matches_the_direct_static_solution() {
         }
     }
     let u = dense.llt(faer::Side::Lower).unwrap().solve(&rhs);
+    let nv = system.vehicle.dof();
     let p = s.interpolation(li, e.mileage[0]).unwrap();
     let (_, wz) = p.weights(0.0, h);
     let direct: f64 = (0..10)
         .map(|j| wz[j] * u[(s.dof_component[p.dofs[j]].1, 0)])
         .sum();
-    let nv = system.vehicle.dof();
-    let (modal, _) = stochrail_dynamics::flexible_track::rail_point_motion(
-        model,
-        li,
-        e.mileage[0],
-        0.0,
-        h,
-        &state.q[nv..],
-        &state.v[nv..],
-    )
-    .unwrap();
+    let mut basis = RailBasis::default();
+    basis.fill(flex, li, e.mileage[0]);
+    let (modal, _) = basis.motion(0.0, h, &state.q[nv..], &state.v[nv..]);
     println!(
         "rail under ws1: modal {:.4} mm, direct {:.4} mm",
         modal[1] * 1e3,
