@@ -43,7 +43,7 @@ pub enum Command {
     #[command(subcommand)]
     Profile(profile::ProfileCommand),
     /// One deterministic run of the car on plain track: channels along the mileage (NetCDF, CSV).
-    Simulate(simulate::SimulateArgs),
+    Simulate(Box<simulate::SimulateArgs>),
     /// The flexible track model: modes, receptance, static stiffness.
     #[command(subcommand)]
     Track(track::TrackCommand),

@@ -434,7 +434,9 @@ fn stiffness(args: &StiffnessArgs) -> Result<()> {
     if args.plot {
         std::fs::create_dir_all(&args.out)
             .with_context(|| format!("{}: cannot create the folder", args.out.display()))?;
-        let mut data: Vec<(String, Vec<f64>, Vec<f64>, Vec<f64>)> = Vec::new();
+        // (rail, x, vertical, lateral)
+        type Curves = (String, Vec<f64>, Vec<f64>, Vec<f64>);
+        let mut data: Vec<Curves> = Vec::new();
         for line in &s.lines {
             let sel: Vec<_> = rows.iter().filter(|r| r.line == line.name).collect();
             data.push((

@@ -286,7 +286,7 @@ fn reduce_component(
             norm += kphi[d] * kphi[d];
         }
         let residual = (res / norm).sqrt();
-        if !(residual <= RESIDUAL_LIMIT) {
+        if residual > RESIDUAL_LIMIT || residual.is_nan() {
             return Err(TrackError::Modal(format!(
                 "mode {} ({:.2} Hz) of the component with rails {}: residual ‖Kφ − ω²Mφ‖/‖Kφ‖ = {residual:.2e} above {RESIDUAL_LIMIT:e}",
                 r + 1,

@@ -741,7 +741,7 @@ impl SymmetricMatrix {
     }
 
     fn finish(mut self) -> Self {
-        self.triplets.sort_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
+        self.triplets.sort_by_key(|t| (t.0, t.1));
         let mut counts = vec![0usize; self.n];
         let mut last: Option<(usize, usize)> = None;
         for (i, j, v) in std::mem::take(&mut self.triplets) {

@@ -32,13 +32,16 @@ pub struct SeatStiffness {
     pub lateral: f64,
 }
 
+/// (x, line, vertical load vector, lateral load vector) with the load vectors as (DOF, weight).
+type LoadCase = (f64, usize, Vec<(usize, f64)>, Vec<(usize, f64)>);
+
 /// Static vertical and lateral stiffness at the rail top above every sleeper of every rail.
 pub fn seat_stiffness(structure: &TrackStructure) -> Result<Vec<SeatStiffness>, TrackError> {
     let par = Par::rayon(MODAL_THREADS);
     let mut out = Vec::new();
     for c in 0..structure.components.len() {
         // Load cases: (x, line, vertical or lateral, load vector terms).
-        let mut cases: Vec<(f64, usize, Vec<(usize, f64)>, Vec<(usize, f64)>)> = Vec::new();
+        let mut cases: Vec<LoadCase> = Vec::new();
         for (li, line) in structure.lines.iter().enumerate() {
             if line.component != c {
                 continue;

@@ -353,7 +353,7 @@ impl StructureFile {
             return bad("zones: no fastening zone".into());
         }
         for (k, z) in self.zones.iter().enumerate() {
-            if !(z.from_m < z.to_m) {
+            if z.from_m >= z.to_m || z.from_m.is_nan() || z.to_m.is_nan() {
                 return bad(format!("zones[{k}]: expected from_m < to_m"));
             }
             if !self.supports.contains_key(&z.support) {

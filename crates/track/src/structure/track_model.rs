@@ -116,7 +116,8 @@ pub fn turnout_structure(
         .map(|l| l.line.clone())
         .collect();
     let file = options.apply(file, &turnout.source, &lines)?;
-    let closures: Vec<(String, Side, Box<dyn Fn(f64) -> f64 + '_>)> = turnout
+    type AxisOf<'a> = Box<dyn Fn(f64) -> f64 + 'a>;
+    let closures: Vec<(String, Side, AxisOf<'_>)> = turnout
         .lines
         .iter()
         .flatten()
