@@ -203,7 +203,15 @@ fn bad_input_is_named() -> TestResult {
             "--turnout cn18: not a built-in turnout (cn18-07009)",
         ),
         (
-            vec!["--track", "flexible", "--element", "0.25", "--no-cache", "--out", o],
+            vec![
+                "--track",
+                "flexible",
+                "--element",
+                "0.25",
+                "--no-cache",
+                "--out",
+                o,
+            ],
             "does not divide sleeper_spacing_m",
         ),
         (vec!["--dip", "20:0.5:1", "--out", o], "--dip 20:0.5:1"),
