@@ -32,8 +32,8 @@ pub struct FlexibleTrack {
     /// The mode shapes of each component in single precision, same layout as
     /// `ModalComponent::shapes`: the hot path reads these (half the memory traffic; the rail
     /// displacement is a sum of ~2000 terms of ~1e-3 m, so 7 digits per term leave it accurate to
-    /// ~1e-10 m).
-    pub shapes32: Vec<Vec<f32>>,
+    /// ~1e-10 m). Shared, so that cloning a system for each sample of a study copies nothing.
+    pub shapes32: Arc<Vec<Vec<f32>>>,
 }
 
 impl FlexibleTrack {
@@ -51,11 +51,13 @@ impl FlexibleTrack {
                 line_of[side].push(li);
             }
         }
-        let shapes32 = model
-            .components
-            .iter()
-            .map(|c| c.shapes.iter().map(|&v| v as f32).collect())
-            .collect();
+        let shapes32 = Arc::new(
+            model
+                .components
+                .iter()
+                .map(|c| c.shapes.iter().map(|&v| v as f32).collect())
+                .collect(),
+        );
         Ok(Self {
             model,
             line_of,
