@@ -5,6 +5,7 @@ mod cli;
 mod density_results;
 mod io;
 mod plot;
+mod study;
 
 use std::process::ExitCode;
 
@@ -36,6 +37,8 @@ fn main() -> ExitCode {
         Command::Vehicle(c) => cli::vehicle::run(c),
         Command::Turnout(c) => cli::turnout::run(c),
         Command::Track(c) => cli::track::run(c),
+        Command::Study(a) => cli::study::run(a),
+        Command::Merge(a) => cli::study::merge(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

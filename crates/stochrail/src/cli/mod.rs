@@ -11,6 +11,7 @@ pub mod points;
 pub mod profile;
 pub mod profile_source;
 pub mod simulate;
+pub mod study;
 pub mod track;
 pub mod track_model;
 pub mod turnout;
@@ -42,6 +43,10 @@ pub enum Command {
     /// Wheel and rail profiles.
     #[command(subcommand)]
     Profile(profile::ProfileCommand),
+    /// The stochastic study (the main job): the seed's study by default, or a study file.
+    Study(Box<study::StudyArgs>),
+    /// Join the shards of a study run with `--shard K/N`, then post-process.
+    Merge(study::MergeArgs),
     /// One deterministic run of the car on plain track: channels along the mileage (NetCDF, CSV).
     Simulate(Box<simulate::SimulateArgs>),
     /// The flexible track model: modes, receptance, static stiffness.

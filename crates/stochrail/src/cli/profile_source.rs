@@ -24,6 +24,17 @@ pub struct ProfileFileOptions {
     pub rail_upright: bool,
 }
 
+impl Default for ProfileFileOptions {
+    /// The command line's defaults: metres, z up, rail inclination built in.
+    fn default() -> Self {
+        Self {
+            text_units: Units::M,
+            text_z: ZDirection::Up,
+            rail_upright: false,
+        }
+    }
+}
+
 /// Length units of a text profile.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Units {

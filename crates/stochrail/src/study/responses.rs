@@ -1,0 +1,289 @@
+//! The responses of a study: named responses (the seed's Fig. 6 forces per rail, the safety
+//! indices after their standard's filter) or any channel of the run, extracted from a sample's
+//! channels at the channel pitch.
+//!
+//! Filters (DESIGN.md §2.6): Y/Q and the unloading ratio through a 20 Hz low-pass (second-order
+//! Butterworth run forwards and backwards, so without phase lag; 20 Hz at the running speed is
+//! 20/V cycles per metre of mileage), the axle lateral force through a 2 m sliding mean.
+
+use anyhow::{Result, bail};
+use stochrail_dynamics::{Channel, ChannelRecorder};
+
+/// How a response comes from the channels.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Extraction {
+    /// One channel as it is.
+    Channel(String),
+    /// The sum of channels (the force on a rail body made of several named rails).
+    Sum(Vec<String>),
+    /// The larger of two wheels' values, low-pass filtered at `hz`.
+    MaxLowPass(Vec<String>, f64),
+    /// A channel averaged over a sliding window of `metres`.
+    SlidingMean(String, f64),
+}
+
+/// A response of a study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Response {
+    /// Name (file names: `stats_<name>.csv`).
+    pub name: String,
+    /// SI unit.
+    pub unit: String,
+    /// What it is.
+    pub description: String,
+    /// How it is computed.
+    pub extraction: Extraction,
+    /// The raw channels behind it (their maxima are reported beside the filtered index).
+    pub raw: Vec<String>,
+}
+
+/// Cut-off of the Y/Q and unloading filters (Hz).
+pub const INDEX_LOW_PASS_HZ: f64 = 20.0;
+/// Window of the axle lateral force's sliding mean (m).
+pub const AXLE_FORCE_WINDOW_M: f64 = 2.0;
+
+fn find<'a>(channels: &'a [Channel], name: &str) -> Option<&'a Channel> {
+    channels.iter().find(|c| c.name == name)
+}
+
+/// Resolves `name` against the run's `channels`: a named response first, else a channel.
+pub fn resolve(name: &str, channels: &[Channel]) -> Result<Response> {
+    let ws = name
+        .strip_prefix("ws")
+        .and_then(|r| r.split_once('_'))
+        .and_then(|(i, rest)| i.parse::<usize>().ok().map(|i| (i, rest)));
+    if let Some((i, rest)) = ws {
+        let ch = |s: &str| format!("ws{i}_{s}");
+        let response =
+            |unit: &str, description: String, extraction: Extraction, raw: Vec<String>| Response {
+                name: name.to_string(),
+                unit: unit.to_string(),
+                description,
+                extraction,
+                raw,
+            };
+        match rest {
+            "yq" => {
+                let raw = vec![ch("left_yq"), ch("right_yq")];
+                if raw.iter().all(|c| find(channels, c).is_some()) {
+                    return Ok(response(
+                        "1",
+                        format!(
+                            "derailment quotient Y/Q of wheelset {i}, larger wheel, 20 Hz low-pass"
+                        ),
+                        Extraction::MaxLowPass(raw.clone(), INDEX_LOW_PASS_HZ),
+                        raw,
+                    ));
+                }
+            }
+            "unloading" => {
+                let raw = vec![ch("left_unloading"), ch("right_unloading")];
+                if raw.iter().all(|c| find(channels, c).is_some()) {
+                    return Ok(response(
+                        "1",
+                        format!(
+                            "wheel unloading ratio ΔQ/Q of wheelset {i}, larger wheel, 20 Hz low-pass"
+                        ),
+                        Extraction::MaxLowPass(raw.clone(), INDEX_LOW_PASS_HZ),
+                        raw,
+                    ));
+                }
+            }
+            "axle_lateral_force" => {
+                let raw = ch("axle_lateral_force");
+                if find(channels, &raw).is_some() {
+                    return Ok(response(
+                        "N",
+                        format!(
+                            "wheelset {i} lateral force H = Y_left + Y_right, 2 m sliding mean"
+                        ),
+                        Extraction::SlidingMean(raw.clone(), AXLE_FORCE_WINDOW_M),
+                        vec![raw],
+                    ));
+                }
+            }
+            "q_switch_wing" => {
+                let parts: Vec<String> = ["straight_switch", "closure", "straight_wing"]
+                    .iter()
+                    .map(|r| ch(&format!("right_q_{r}")))
+                    .filter(|c| find(channels, c).is_some())
+                    .collect();
+                if !parts.is_empty() {
+                    return Ok(response(
+                        "N",
+                        format!(
+                            "vertical force of wheelset {i}'s right wheel on the straight switch rail + closure + straight wing rail"
+                        ),
+                        Extraction::Sum(parts.clone()),
+                        parts,
+                    ));
+                }
+            }
+            _ => {
+                if let Some(rail) = rest.strip_prefix("q_") {
+                    for side in ["left", "right"] {
+                        let c = ch(&format!("{side}_q_{rail}"));
+                        if find(channels, &c).is_some() {
+                            return Ok(response(
+                                "N",
+                                format!(
+                                    "vertical force of wheelset {i}'s {side} wheel on the {rail} rail"
+                                ),
+                                Extraction::Channel(c.clone()),
+                                vec![c],
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if let Some(c) = find(channels, name) {
+        return Ok(Response {
+            name: name.to_string(),
+            unit: c.unit.to_string(),
+            description: c.description.clone(),
+            extraction: Extraction::Channel(name.to_string()),
+            raw: vec![name.to_string()],
+        });
+    }
+    bail!(
+        "unknown response \"{name}\": expected a named response (ws1_yq, ws1_unloading, ws1_axle_lateral_force, ws1_q_<rail>, ws1_q_switch_wing) or a channel of this run (see `stochrail study --list-responses`)"
+    )
+}
+
+/// The names a run offers: the named responses that resolve, then every channel.
+pub fn available(channels: &[Channel]) -> Vec<(String, String, String)> {
+    let mut out = Vec::new();
+    for i in 1..=4 {
+        let mut names = vec![
+            format!("ws{i}_yq"),
+            format!("ws{i}_unloading"),
+            format!("ws{i}_axle_lateral_force"),
+            format!("ws{i}_q_switch_wing"),
+        ];
+        for c in channels {
+            for side in ["left", "right"] {
+                if let Some(rail) = c.name.strip_prefix(&format!("ws{i}_{side}_q_")) {
+                    names.push(format!("ws{i}_q_{rail}"));
+                }
+            }
+        }
+        for n in names {
+            if let Ok(r) = resolve(&n, channels)
+                && !out.iter().any(|(m, _, _)| *m == n)
+            {
+                out.push((n, r.unit, r.description));
+            }
+        }
+    }
+    for c in channels {
+        if !out.iter().any(|(m, _, _)| *m == c.name) {
+            out.push((c.name.clone(), c.unit.to_string(), c.description.clone()));
+        }
+    }
+    out
+}
+
+impl Response {
+    /// The response along the run's samples, at speed `speed` (m/s) and pitch `pitch` (m).
+    pub fn extract(&self, recorder: &ChannelRecorder, speed: f64, pitch: f64) -> Result<Vec<f64>> {
+        let column = |name: &str| -> Result<Vec<f64>> {
+            match recorder.column(name) {
+                Some(c) => Ok(c),
+                None => bail!("response {}: the run has no channel {name}", self.name),
+            }
+        };
+        Ok(match &self.extraction {
+            Extraction::Channel(c) => column(c)?,
+            Extraction::Sum(parts) => {
+                let mut out = vec![0.0; recorder.samples()];
+                for p in parts {
+                    for (o, v) in out.iter_mut().zip(column(p)?) {
+                        *o += v;
+                    }
+                }
+                out
+            }
+            Extraction::MaxLowPass(parts, hz) => {
+                let mut out = vec![f64::NEG_INFINITY; recorder.samples()];
+                for p in parts {
+                    let filtered = low_pass(&column(p)?, *hz * pitch / speed);
+                    for (o, v) in out.iter_mut().zip(filtered) {
+                        *o = o.max(v);
+                    }
+                }
+                out
+            }
+            Extraction::SlidingMean(c, metres) => {
+                sliding_mean(&column(c)?, ((metres / pitch).round() as usize).max(1))
+            }
+        })
+    }
+
+    /// The raw (unfiltered) maximum of the channels behind the response.
+    pub fn raw_max(&self, recorder: &ChannelRecorder) -> f64 {
+        self.raw
+            .iter()
+            .filter_map(|c| recorder.column(c))
+            .flat_map(|v| v.into_iter())
+            .filter(|v| v.is_finite())
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+}
+
+/// Zero-phase second-order Butterworth low-pass with cut-off `fc` in cycles per sample (forwards,
+/// then backwards; the ends are started at their first value so no step enters). NaN values (a
+/// wheel without load has no Y/Q) count as 0.
+pub fn low_pass(x: &[f64], fc: f64) -> Vec<f64> {
+    if x.is_empty() || !(fc > 0.0 && fc < 0.5) {
+        return x.to_vec();
+    }
+    // Bilinear transform with pre-warping.
+    let k = (std::f64::consts::PI * fc).tan();
+    let q = std::f64::consts::FRAC_1_SQRT_2;
+    let norm = 1.0 / (1.0 + k / q + k * k);
+    let b0 = k * k * norm;
+    let (b1, b2) = (2.0 * b0, b0);
+    let a1 = 2.0 * (k * k - 1.0) * norm;
+    let a2 = (1.0 - k / q + k * k) * norm;
+    let pass = |input: &mut dyn Iterator<Item = f64>, out: &mut Vec<f64>| {
+        let mut first = true;
+        let (mut x1, mut x2, mut y1, mut y2) = (0.0, 0.0, 0.0, 0.0);
+        for v in input {
+            let v = if v.is_finite() { v } else { 0.0 };
+            if first {
+                (x1, x2, y1, y2) = (v, v, v, v);
+                first = false;
+            }
+            let y = b0 * v + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2;
+            (x2, x1, y2, y1) = (x1, v, y1, y);
+            out.push(y);
+        }
+    };
+    let mut forward = Vec::with_capacity(x.len());
+    pass(&mut x.iter().copied(), &mut forward);
+    let mut backward = Vec::with_capacity(x.len());
+    pass(&mut forward.iter().rev().copied(), &mut backward);
+    backward.reverse();
+    backward
+}
+
+/// Centred sliding mean over `window` samples (shorter at the ends).
+pub fn sliding_mean(x: &[f64], window: usize) -> Vec<f64> {
+    let n = x.len();
+    let mut prefix = Vec::with_capacity(n + 1);
+    prefix.push(0.0);
+    for v in x {
+        let v = if v.is_finite() { *v } else { 0.0 };
+        prefix.push(prefix[prefix.len() - 1] + v);
+    }
+    let half = window / 2;
+    (0..n)
+        .map(|k| {
+            let a = k.saturating_sub(half);
+            let b = (k + half + 1).min(n);
+            (prefix[b] - prefix[a]) / (b - a) as f64
+        })
+        .collect()
+}

@@ -1,0 +1,157 @@
+//! The finished samples of a study on disk, one pair of files each, written the moment the sample
+//! is done (so a killed study loses no finished sample): `samples/sample_NNNNN.bin` (the responses
+//! at the channel pitch, little-endian f64, response after response) and then
+//! `samples/sample_NNNNN.json` (what it is; its presence marks the sample as finished).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use serde::{Deserialize, Serialize};
+
+use crate::io::atomic::write_atomically;
+
+/// A wheel-load transition found in a sample.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct SampleTransition {
+    /// Wheelset (1-based).
+    pub wheelset: usize,
+    /// Side.
+    pub side: String,
+    /// Giving rail.
+    pub from: String,
+    /// Taking rail.
+    pub to: String,
+    /// Where the taking rail starts carrying load (m).
+    pub start_m: Option<f64>,
+    /// Where the giving rail stops (m).
+    pub end_m: Option<f64>,
+    /// Where the taking rail first carries more (m).
+    pub crossover_m: Option<f64>,
+}
+
+/// The description of a finished sample.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct SampleRecord {
+    /// Index in the study's sample plan (0-based; extra runs count from 1 000 000).
+    pub index: usize,
+    /// Parameter values, in the order of the study's `[[random]]`.
+    pub parameters: Vec<f64>,
+    /// Assigned probability (PDEM) or 1/N (Monte Carlo); 0 for an extra run.
+    pub probability: f64,
+    /// Hash of the study (inputs and sample plan).
+    pub study_hash: String,
+    /// Hash of the modal track model, empty on rigid track.
+    pub modal_hash: String,
+    /// Whether the run reached its end.
+    pub completed: bool,
+    /// Why it stopped, if it did.
+    pub failure: Option<String>,
+    /// Responses, in the study's order.
+    pub responses: Vec<String>,
+    /// Rows per response.
+    pub rows: usize,
+    /// Mileage of the first row (m).
+    pub first_mileage_m: f64,
+    /// Pitch (m).
+    pub pitch_m: f64,
+    /// Raw maxima of the channels behind each response.
+    pub raw_max: Vec<f64>,
+    /// Wheel-load transitions.
+    pub transitions: Vec<SampleTransition>,
+    /// Integration steps.
+    pub steps: u64,
+    /// Wall time (s).
+    pub wall_s: f64,
+}
+
+/// A finished sample: record and responses (`values[r * rows + k]`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    /// The record.
+    pub record: SampleRecord,
+    /// Responses, response-major.
+    pub values: Vec<f64>,
+}
+
+impl Sample {
+    /// Response `r` along the rows.
+    pub fn response(&self, r: usize) -> &[f64] {
+        let n = self.record.rows;
+        &self.values[r * n..(r + 1) * n]
+    }
+}
+
+/// The samples folder of study output `out`.
+pub fn samples_dir(out: &Path) -> PathBuf {
+    out.join("samples")
+}
+
+fn stem(dir: &Path, index: usize) -> PathBuf {
+    dir.join(format!("sample_{index:07}"))
+}
+
+/// Writes a finished sample: the data first, then the record that marks it finished.
+pub fn write_sample(dir: &Path, sample: &Sample) -> Result<()> {
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("{}: cannot create the samples folder", dir.display()))?;
+    let s = stem(dir, sample.record.index);
+    let bytes: Vec<u8> = sample.values.iter().flat_map(|v| v.to_le_bytes()).collect();
+    write_atomically(&s.with_extension("bin"), &bytes)?;
+    write_atomically(
+        &s.with_extension("json"),
+        serde_json::to_string_pretty(&sample.record)?.as_bytes(),
+    )
+}
+
+/// The record of sample `index` if it is finished.
+pub fn read_record(dir: &Path, index: usize) -> Option<SampleRecord> {
+    let text = std::fs::read_to_string(stem(dir, index).with_extension("json")).ok()?;
+    serde_json::from_str(&text).ok()
+}
+
+/// Reads sample `index` completely.
+pub fn read_sample(dir: &Path, index: usize) -> Result<Sample> {
+    let s = stem(dir, index);
+    let json = s.with_extension("json");
+    let record: SampleRecord = serde_json::from_str(
+        &std::fs::read_to_string(&json)
+            .with_context(|| format!("{}: cannot read", json.display()))?,
+    )
+    .with_context(|| format!("{}: not a sample record", json.display()))?;
+    let bin = s.with_extension("bin");
+    let bytes = std::fs::read(&bin).with_context(|| format!("{}: cannot read", bin.display()))?;
+    let expected = record.rows * record.responses.len() * 8;
+    if bytes.len() != expected {
+        bail!(
+            "{}: {} bytes, expected {expected} ({} responses × {} rows)",
+            bin.display(),
+            bytes.len(),
+            record.responses.len(),
+            record.rows
+        );
+    }
+    let values = bytes
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
+        .collect();
+    Ok(Sample { record, values })
+}
+
+/// Indices of the finished samples in `dir`.
+pub fn finished(dir: &Path) -> Vec<usize> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut out: Vec<usize> = entries
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let name = e.file_name().into_string().ok()?;
+            name.strip_prefix("sample_")?
+                .strip_suffix(".json")?
+                .parse()
+                .ok()
+        })
+        .collect();
+    out.sort_unstable();
+    out
+}

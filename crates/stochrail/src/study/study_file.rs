@@ -1,0 +1,479 @@
+//! The study file (TOML): the run every sample shares, the random parameters and their
+//! distributions, the representative points, the responses, the GDEE settings, the safety limits
+//! and extra deterministic runs. The seed's study (`studies/seed.toml`) is built in.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, anyhow, bail};
+use serde::{Deserialize, Serialize};
+use stochrail_pdem::{Distribution, Limiter, PointMethod};
+
+/// The built-in seed study.
+pub const SEED_STUDY: &str = include_str!("../../../../studies/seed.toml");
+
+/// The parameters a study may make random.
+pub const RANDOM_PARAMETERS: [&str; 3] = ["inside_distance_m", "friction", "speed_kmh"];
+
+/// Track parameters: refused as random while one modal model serves every sample.
+const TRACK_PARAMETERS: [&str; 6] = [
+    "rail_pad_vertical_n_m",
+    "rail_pad_lateral_n_m",
+    "plate_pad_vertical_n_m",
+    "plate_mass_kg",
+    "modal_damping",
+    "youngs_modulus_pa",
+];
+
+/// A study file.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct StudyFile {
+    /// Short name.
+    pub name: String,
+    /// One line saying what it is.
+    #[serde(default)]
+    pub description: String,
+    /// The run shared by every sample.
+    pub run: RunSection,
+    /// Random parameters.
+    pub random: Vec<RandomParameter>,
+    /// Representative points.
+    pub points: PointsSection,
+    /// Responses.
+    pub responses: ResponsesSection,
+    /// GDEE settings.
+    #[serde(default)]
+    pub gdee: GdeeSection,
+    /// Safety limits.
+    #[serde(default)]
+    pub safety: SafetySection,
+    /// Extra deterministic runs.
+    #[serde(default)]
+    pub extra: ExtraSection,
+}
+
+/// `[run]`.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RunSection {
+    /// `builtin` or a vehicle file.
+    #[serde(default = "builtin")]
+    pub vehicle: String,
+    /// Wheel profile.
+    #[serde(default = "lma")]
+    pub wheel: String,
+    /// Rail profile of plain track.
+    #[serde(default = "chn60")]
+    pub rail: String,
+    /// Turnout, absent for plain track.
+    #[serde(default)]
+    pub turnout: Option<String>,
+    /// `flexible` or `rigid`.
+    #[serde(default = "flexible")]
+    pub track: String,
+    /// Route.
+    #[serde(default = "through")]
+    pub route: String,
+    /// Direction.
+    #[serde(default = "facing")]
+    pub direction: String,
+    /// Speed (km/h).
+    pub speed_kmh: f64,
+    /// Nominal inside distance (m).
+    #[serde(default = "nominal_inside_distance")]
+    pub inside_distance_m: f64,
+    /// Friction coefficient.
+    #[serde(default = "friction")]
+    pub friction: f64,
+    /// Start of wheelset 1 (m).
+    #[serde(default)]
+    pub start_m: f64,
+    /// Distance run (m).
+    pub length_m: f64,
+    /// Time step (s).
+    #[serde(default = "dt")]
+    pub dt_s: f64,
+    /// Channel pitch (m).
+    #[serde(default = "pitch")]
+    pub pitch_m: f64,
+    /// Modal cut-off (Hz) of the flexible track, default the track description's.
+    #[serde(default)]
+    pub fmax_hz: Option<f64>,
+    /// Element length of the flexible track (m), default the description's.
+    #[serde(default)]
+    pub element_m: Option<f64>,
+}
+
+fn builtin() -> String {
+    "builtin".into()
+}
+fn lma() -> String {
+    "LMA".into()
+}
+fn chn60() -> String {
+    "CHN60".into()
+}
+fn flexible() -> String {
+    "flexible".into()
+}
+fn through() -> String {
+    "through".into()
+}
+fn facing() -> String {
+    "facing".into()
+}
+fn nominal_inside_distance() -> f64 {
+    1.353
+}
+fn friction() -> f64 {
+    0.4
+}
+fn dt() -> f64 {
+    5e-5
+}
+fn pitch() -> f64 {
+    0.01
+}
+
+/// One `[[random]]` parameter.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RandomParameter {
+    /// Which parameter.
+    pub parameter: String,
+    /// `uniform`, `normal`, `truncated_normal`, `lognormal`.
+    pub distribution: String,
+    /// Mean (normal, truncated normal: of the untruncated normal; lognormal: of the variable).
+    #[serde(default)]
+    pub mean: Option<f64>,
+    /// Standard deviation (same conventions).
+    #[serde(default)]
+    pub std: Option<f64>,
+    /// Lower bound.
+    #[serde(default)]
+    pub lower: Option<f64>,
+    /// Upper bound.
+    #[serde(default)]
+    pub upper: Option<f64>,
+}
+
+/// `[points]`.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PointsSection {
+    /// `glp`, `gf`, `inverse-cdf`.
+    #[serde(default = "glp")]
+    pub method: String,
+    /// Number of representative points.
+    pub count: usize,
+}
+
+fn glp() -> String {
+    "glp".into()
+}
+
+/// `[responses]`.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ResponsesSection {
+    /// Response names.
+    pub names: Vec<String>,
+}
+
+/// `[gdee]`.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GdeeSection {
+    /// TVD limiter.
+    #[serde(default = "superbee")]
+    pub limiter: String,
+    /// Station pitch along the mileage (m).
+    #[serde(default = "station_pitch")]
+    pub station_pitch_m: f64,
+    /// Grid cells, default the grid rule.
+    #[serde(default)]
+    pub cells: Option<usize>,
+}
+
+impl Default for GdeeSection {
+    fn default() -> Self {
+        Self {
+            limiter: superbee(),
+            station_pitch_m: station_pitch(),
+            cells: None,
+        }
+    }
+}
+
+fn superbee() -> String {
+    "superbee".into()
+}
+fn station_pitch() -> f64 {
+    0.05
+}
+
+/// `[safety]`.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SafetySection {
+    /// Derailment quotient Y/Q limit.
+    #[serde(default = "point_eight")]
+    pub derailment_quotient: f64,
+    /// Unloading ratio limit.
+    #[serde(default = "point_eight")]
+    pub unloading_ratio: f64,
+    /// Axle lateral force limit (N); default 10 kN + P0/3.
+    #[serde(default)]
+    pub axle_lateral_force_n: Option<f64>,
+}
+
+impl Default for SafetySection {
+    fn default() -> Self {
+        Self {
+            derailment_quotient: 0.8,
+            unloading_ratio: 0.8,
+            axle_lateral_force_n: None,
+        }
+    }
+}
+
+fn point_eight() -> f64 {
+    0.8
+}
+
+/// `[extra]`: deterministic runs at chosen values.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct ExtraSection {
+    /// Inside distances (m).
+    #[serde(default)]
+    pub inside_distance_m: Vec<f64>,
+}
+
+/// Where a study file came from (for messages and relative paths).
+#[derive(Debug, Clone)]
+pub struct StudySource {
+    /// Name in messages.
+    pub name: String,
+    /// Folder for relative paths.
+    pub folder: PathBuf,
+    /// The text.
+    pub text: String,
+}
+
+impl StudySource {
+    /// The built-in seed study.
+    pub fn seed() -> Self {
+        Self {
+            name: "built-in seed study (studies/seed.toml)".into(),
+            folder: PathBuf::from("."),
+            text: SEED_STUDY.to_string(),
+        }
+    }
+
+    /// A study file.
+    pub fn file(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| anyhow!("{}: cannot read the study file: {e}", path.display()))?;
+        Ok(Self {
+            name: path.display().to_string(),
+            folder: path.parent().unwrap_or(Path::new(".")).to_path_buf(),
+            text,
+        })
+    }
+}
+
+impl StudyFile {
+    /// Parses and checks a study.
+    pub fn parse(source: &StudySource) -> Result<Self> {
+        let text = &source.text;
+        let mut file: StudyFile = toml::from_str(text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+            let at = line.map_or(String::new(), |l| format!(":{l}"));
+            anyhow!("{}{at}: {}", source.name, e.message().trim())
+        })?;
+        if file.run.vehicle != "builtin" {
+            let p = Path::new(&file.run.vehicle);
+            if p.is_relative() {
+                file.run.vehicle = source.folder.join(p).display().to_string();
+            }
+        }
+        file.check(&source.name)?;
+        Ok(file)
+    }
+
+    fn check(&self, name: &str) -> Result<()> {
+        let bad = |m: String| -> Result<()> { bail!("{name}: {m}") };
+        let r = &self.run;
+        if !(r.speed_kmh.is_finite() && r.speed_kmh > 0.0 && r.speed_kmh <= 1000.0) {
+            return bad(format!(
+                "run.speed_kmh = {}: expected km/h in (0, 1000]",
+                r.speed_kmh
+            ));
+        }
+        if !(r.length_m.is_finite() && r.length_m > 0.0 && r.length_m <= 100_000.0) {
+            return bad(format!(
+                "run.length_m = {}: expected metres in (0, 100000]",
+                r.length_m
+            ));
+        }
+        if !(r.dt_s > 0.0 && r.dt_s <= 1e-3) {
+            return bad(format!(
+                "run.dt_s = {}: expected seconds in (0, 1e-3]",
+                r.dt_s
+            ));
+        }
+        if !(r.pitch_m > 0.0 && r.pitch_m <= 1.0) {
+            return bad(format!(
+                "run.pitch_m = {}: expected metres in (0, 1]",
+                r.pitch_m
+            ));
+        }
+        if r.track != "flexible" && r.track != "rigid" {
+            return bad(format!(
+                "run.track = \"{}\": expected \"flexible\" or \"rigid\"",
+                r.track
+            ));
+        }
+        if !(r.inside_distance_m > 1.3 && r.inside_distance_m < 1.4) {
+            return bad(format!(
+                "run.inside_distance_m = {}: expected metres in (1.3, 1.4) (SI units: 1.353, not 1353)",
+                r.inside_distance_m
+            ));
+        }
+        if !(r.friction > 0.0 && r.friction <= 1.0) {
+            return bad(format!("run.friction = {}: expected in (0, 1]", r.friction));
+        }
+        if !r.start_m.is_finite() {
+            return bad("run.start_m: expected a finite mileage (m)".into());
+        }
+        if self.random.is_empty() {
+            return bad("no [[random]] parameter".into());
+        }
+        for (k, p) in self.random.iter().enumerate() {
+            if TRACK_PARAMETERS.contains(&p.parameter.as_str()) {
+                return bad(format!(
+                    "random[{k}].parameter = \"{}\": track parameters cannot be random while one modal track model is shared by all samples (DESIGN.md §2.4); random parameters may be {}",
+                    p.parameter,
+                    RANDOM_PARAMETERS.join(", ")
+                ));
+            }
+            if !RANDOM_PARAMETERS.contains(&p.parameter.as_str()) {
+                return bad(format!(
+                    "random[{k}].parameter = \"{}\": expected one of {}",
+                    p.parameter,
+                    RANDOM_PARAMETERS.join(", ")
+                ));
+            }
+            if self.random[..k].iter().any(|o| o.parameter == p.parameter) {
+                return bad(format!("random[{k}]: {} appears twice", p.parameter));
+            }
+            p.distribution()
+                .map_err(|e| anyhow!("{name}: random[{k}] ({}): {e}", p.parameter))?;
+        }
+        if self.points.count == 0 {
+            return bad("points.count = 0: expected at least 1 point".into());
+        }
+        self.points
+            .method
+            .parse::<PointMethod>()
+            .map_err(|e| anyhow!("{name}: points.method: {e}"))?;
+        if self.responses.names.is_empty() {
+            return bad("responses.names: no response".into());
+        }
+        self.gdee
+            .limiter
+            .parse::<Limiter>()
+            .map_err(|e| anyhow!("{name}: gdee.limiter: {e}"))?;
+        let sp = self.gdee.station_pitch_m;
+        if !(sp >= r.pitch_m * (1.0 - 1e-9) && sp <= 10.0) {
+            return bad(format!(
+                "gdee.station_pitch_m = {sp}: expected metres in [run.pitch_m, 10]"
+            ));
+        }
+        let ratio = sp / r.pitch_m;
+        if (ratio - ratio.round()).abs() > 1e-6 {
+            return bad(format!(
+                "gdee.station_pitch_m = {sp}: expected a multiple of run.pitch_m = {}",
+                r.pitch_m
+            ));
+        }
+        if let Some(c) = self.gdee.cells
+            && !(20..=20_000).contains(&c)
+        {
+            return bad(format!("gdee.cells = {c}: expected 20 to 20000"));
+        }
+        let s = &self.safety;
+        if !(s.derailment_quotient > 0.0 && s.unloading_ratio > 0.0 && s.unloading_ratio <= 1.0) {
+            return bad(
+                "safety: expected derailment_quotient > 0 and unloading_ratio in (0, 1]".into(),
+            );
+        }
+        if let Some(h) = s.axle_lateral_force_n
+            && !(h > 0.0)
+        {
+            return bad(format!("safety.axle_lateral_force_n = {h}: expected N > 0"));
+        }
+        for (k, d) in self.extra.inside_distance_m.iter().enumerate() {
+            if !(*d > 1.3 && *d < 1.4) {
+                return bad(format!(
+                    "extra.inside_distance_m[{k}] = {d}: expected metres in (1.3, 1.4)"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The distributions of the random parameters, in order.
+    pub fn distributions(&self) -> Result<Vec<Distribution>> {
+        self.random.iter().map(|p| p.distribution()).collect()
+    }
+}
+
+impl RandomParameter {
+    /// The distribution.
+    pub fn distribution(&self) -> Result<Distribution> {
+        let need = |v: Option<f64>, what: &str| -> Result<f64> {
+            match v {
+                Some(x) if x.is_finite() => Ok(x),
+                _ => bail!("{} needs a finite {what}", self.distribution),
+            }
+        };
+        let positive = |v: f64, what: &str| -> Result<f64> {
+            if v > 0.0 {
+                Ok(v)
+            } else {
+                bail!("{what} = {v}: expected > 0")
+            }
+        };
+        let d = match self.distribution.as_str() {
+            "uniform" => {
+                Distribution::uniform(need(self.lower, "lower")?, need(self.upper, "upper")?)
+            }
+            "normal" => Distribution::normal(
+                need(self.mean, "mean")?,
+                positive(need(self.std, "std")?, "std")?,
+            ),
+            "truncated_normal" => Distribution::truncated_normal(
+                need(self.mean, "mean")?,
+                positive(need(self.std, "std")?, "std")?,
+                need(self.lower, "lower")?,
+                need(self.upper, "upper")?,
+            ),
+            "lognormal" => {
+                let (m, s) = (
+                    positive(need(self.mean, "mean")?, "mean")?,
+                    positive(need(self.std, "std")?, "std")?,
+                );
+                let sigma2 = (1.0 + (s / m).powi(2)).ln();
+                Distribution::lognormal(m.ln() - 0.5 * sigma2, sigma2.sqrt())
+            }
+            other => bail!(
+                "distribution = \"{other}\": expected uniform, normal, truncated_normal or lognormal"
+            ),
+        };
+        d.map_err(|e| anyhow!("{e}"))
+    }
+}
