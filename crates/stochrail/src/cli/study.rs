@@ -184,7 +184,7 @@ pub fn run(args: &StudyArgs) -> Result<()> {
         out.display()
     );
     let shared_started = Instant::now();
-    let shared = Shared::build(&study, &args.model)?;
+    let shared = Shared::build(&study, &args.model).with_context(|| source.name.clone())?;
     if args.list_responses {
         let system = shared.system(
             &study,

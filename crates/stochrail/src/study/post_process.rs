@@ -38,6 +38,8 @@ pub struct ResponseSummary {
     pub max_std: (f64, f64),
     /// Largest p95 − p05 and where.
     pub max_spread: (f64, f64),
+    /// Largest p95 − p05 of the weighted point set and where.
+    pub max_point_spread: (f64, f64),
     /// Largest max − min over the samples and where.
     pub max_range: (f64, f64),
     /// Largest value of any sample and where.
@@ -100,12 +102,12 @@ pub struct PostResults {
 }
 
 fn argmax(t: &[f64], v: &[f64]) -> (f64, f64) {
-    v.iter()
-        .zip(t)
-        .filter(|(x, _)| x.is_finite())
-        .fold((f64::NEG_INFINITY, f64::NAN), |a, (x, m)| {
+    v.iter().zip(t).filter(|(x, _)| x.is_finite()).fold(
+        (f64::NEG_INFINITY, f64::NAN),
+        |a, (x, m)| {
             if *x > a.0 { (*x, *m) } else { a }
-        })
+        },
+    )
 }
 
 fn argmin(t: &[f64], v: &[f64]) -> (f64, f64) {
@@ -211,7 +213,7 @@ pub fn post_process(
     let mut summaries = Vec::new();
     let (mut gdee_s, mut figures_s) = (0.0, 0.0);
     let mut summary_csv = String::from(
-        "response,unit,max_mean,max_mean_at_m,max_std,max_std_at_m,max_spread_p95_p05,max_spread_at_m,max_range,max_range_at_m,max_value,max_value_at_m,min_value,min_value_at_m,raw_max\n",
+        "response,unit,max_mean,max_mean_at_m,max_std,max_std_at_m,max_spread_p95_p05,max_spread_at_m,max_point_spread_p95_p05,max_point_spread_at_m,max_range,max_range_at_m,max_value,max_value_at_m,min_value,min_value_at_m,raw_max\n",
     );
     for (r, resp) in responses.iter().enumerate() {
         // Row-major values at the stations: values[k * n + q].
@@ -362,13 +364,33 @@ pub fn post_process(
             .zip(&sample_min)
             .map(|(a, b)| a - b)
             .collect();
-        let mut csv =
-            String::from("mileage_m,p05,p95,spread_p95_p05,sample_min,sample_max,range_max_min\n");
+        // The same quantiles of the weighted point set, beside the density's: where a response
+        // jumps (a rail taking the load) the evolved density is smeared over the jump.
+        let point_spread: Vec<f64> = (0..t.len())
+            .map(|k| {
+                let mut pairs: Vec<(f64, f64)> = row(k)
+                    .iter()
+                    .copied()
+                    .zip(probability.iter().copied())
+                    .collect();
+                weighted_quantile(&mut pairs, 0.95) - weighted_quantile(&mut pairs, 0.05)
+            })
+            .collect();
+        let mut csv = String::from(
+            "mileage_m,p05,p95,spread_p95_p05,point_spread_p95_p05,sample_min,sample_max,range_max_min\n",
+        );
         for k in 0..t.len() {
             let _ = writeln!(
                 csv,
-                "{},{},{},{},{},{},{}",
-                t[k], p05[k], p95[k], spread[k], sample_min[k], sample_max[k], range[k]
+                "{},{},{},{},{},{},{},{}",
+                t[k],
+                p05[k],
+                p95[k],
+                spread[k],
+                point_spread[k],
+                sample_min[k],
+                sample_max[k],
+                range[k]
             );
         }
         write_atomically(
@@ -411,6 +433,7 @@ pub fn post_process(
             min_mean: argmin(&t, &mean),
             max_std: argmax(&t, &std),
             max_spread: argmax(&t, &spread),
+            max_point_spread: argmax(&t, &point_spread),
             max_range: argmax(&t, &range),
             max_value: argmax(&t, &sample_max),
             min_value: argmin(&t, &sample_min),
@@ -420,7 +443,7 @@ pub fn post_process(
         };
         let _ = writeln!(
             summary_csv,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             summary.name,
             summary.unit,
             summary.max_mean.0,
@@ -429,6 +452,8 @@ pub fn post_process(
             summary.max_std.1,
             summary.max_spread.0,
             summary.max_spread.1,
+            summary.max_point_spread.0,
+            summary.max_point_spread.1,
             summary.max_range.0,
             summary.max_range.1,
             summary.max_value.0,
