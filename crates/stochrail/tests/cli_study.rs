@@ -297,3 +297,44 @@ fn bad_study_files_are_refused_with_the_field_named() -> TestResult {
     }
     Ok(())
 }
+
+#[test]
+fn monte_carlo_verification_compares_with_the_pdem_study() -> TestResult {
+    let dir = tempfile::tempdir()?;
+    let file = write_study(dir.path(), SMALL);
+    let (pdem, mc) = (dir.path().join("pdem"), dir.path().join("mc"));
+    let run = study(&["study", path(&file), "--out", path(&pdem)]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let run = study(&[
+        "study",
+        path(&file),
+        "--method",
+        "mc",
+        "--samples",
+        "24",
+        "--compare",
+        path(&pdem),
+        "--out",
+        path(&mc),
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let csv = std::fs::read_to_string(mc.join("comparison_ws1_left_q.csv"))?;
+    assert!(csv.starts_with("mileage_m,mean_pdem,mean_mc,std_pdem,std_mc"));
+    assert!(mc.join("comparison_mean_ws1_left_q.png").exists());
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(mc.join("manifest.json"))?)?;
+    let rows = manifest["comparison_with_pdem"]
+        .as_array()
+        .cloned()
+        .unwrap_or_default();
+    assert_eq!(rows.len(), 4);
+    for r in rows {
+        // The means of a response that barely depends on the parameter agree closely (Monte Carlo
+        // error of 24 samples on a spread of a few mN on 60 kN).
+        if r["response"] == "ws1_left_q" {
+            let d = r["max_mean_difference"].as_f64().unwrap_or(1.0);
+            assert!(d < 1e-4, "{d}");
+        }
+    }
+    Ok(())
+}

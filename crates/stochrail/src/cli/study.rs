@@ -305,6 +305,7 @@ fn finish(
         shared.static_wheel_load,
         panels,
     )?;
+    let baseline = static_baseline(study, shared)?;
     let comparison = match compare {
         Some(d) => compare_with_pdem(out, d, &shared.responses)?,
         None => Vec::new(),
@@ -325,6 +326,9 @@ fn finish(
         "samples": samples.len(),
         "extra_runs": extra_samples.len(),
         "results": results,
+        "quasi_static_transitions": baseline.iter().map(|(label, d, c)| serde_json::json!({
+            "transition": label, "inside_distance_m": d, "crossover_m": c,
+        })).collect::<Vec<_>>(),
         "comparison_with_pdem": comparison.iter().map(|(n, m, s)| serde_json::json!({
             "response": n, "max_mean_difference": m, "max_std_difference": s,
         })).collect::<Vec<_>>(),
@@ -342,7 +346,15 @@ fn finish(
         &out.join("manifest.json"),
         serde_json::to_string_pretty(&manifest)?.as_bytes(),
     )?;
-    write_report(out, study, &results, samples.len(), &manifest, &comparison)?;
+    write_report(
+        out,
+        study,
+        &results,
+        samples.len(),
+        &manifest,
+        &comparison,
+        &baseline,
+    )?;
     eprintln!(
         "study {}: {} samples post-processed in {post_s:.1} s; report in {}",
         study.name,
@@ -356,6 +368,43 @@ fn finish(
         );
     }
     Ok(())
+}
+
+/// The quasi-static wheel-load transitions (a centred wheelset at rest on the rigid turnout, the
+/// turnout issue's baseline) at the ends of the inside-distance range: (transition, d, crossover).
+fn static_baseline(study: &StudyFile, shared: &Shared) -> Result<Vec<(String, f64, Option<f64>)>> {
+    let (Some(turnout), Some(p)) = (
+        &shared.turnout,
+        study
+            .random
+            .iter()
+            .find(|p| p.parameter == "inside_distance_m"),
+    ) else {
+        return Ok(Vec::new());
+    };
+    let (lo, hi) = p.distribution()?.support();
+    let wheel = super::profile_source::load_profile(
+        &shared.car.wheel,
+        stochrail_profile::ProfileKind::Wheel,
+        &shared.files,
+    )?;
+    let parameters = super::car_on_track::load_vehicle(shared.car.vehicle.as_deref())?;
+    let mut out = Vec::new();
+    for d in [lo, hi] {
+        let d = d.clamp(1.3, 1.4);
+        for t in stochrail_dynamics::transitions::static_transitions(
+            turnout,
+            &wheel,
+            d,
+            parameters.geometry.wheel_radius,
+            shared.static_wheel_load,
+            &stochrail_contact::ContactModel::default(),
+            0.01,
+        )? {
+            out.push((format!("{} → {}", t.from_rail, t.to_rail), d, t.crossover_m));
+        }
+    }
+    Ok(out)
 }
 
 /// Runs `stochrail merge`.

@@ -345,7 +345,7 @@ pub fn post_process(
                 &out.join(format!("pdf_{}.png", resp.name)),
                 &out.join(format!("pdf_{}.svg", resp.name)),
                 &axes,
-                &format!("PDF of {} — {} ({} points)", resp.name, resp.description, n),
+                &format!("PDF of {} ({} points)", resp.name, n),
                 Colormap::default(),
                 curves,
             )?;

@@ -45,6 +45,7 @@ pub fn write_report(
     samples: usize,
     manifest: &serde_json::Value,
     comparison: &[(String, f64, f64)],
+    baseline: &[(String, f64, Option<f64>)],
 ) -> Result<()> {
     let mut h = String::new();
     let _ = write!(
@@ -124,6 +125,21 @@ pub fn write_report(
                 t.crossover_range
                     .map_or("—".into(), |(a, b)| format!("{a:.3}–{b:.3} m")),
             );
+        }
+    }
+    if baseline.len() >= 2 {
+        let half = baseline.len() / 2;
+        for (a, b) in baseline[..half].iter().zip(&baseline[half..]) {
+            if let (Some(ca), Some(cb)) = (a.2, b.2) {
+                let _ = writeln!(
+                    h,
+                    "<li>Quasi-static baseline (centred wheelset at rest, rigid rails) <b>{}</b>: crossover {ca:.3} m at {:.4} m, {cb:.3} m at {:.4} m: {:.1} mm per mm of inside distance (the seed reports an advance of ≈ 240–250 mm for +10 mm; not a target).</li>",
+                    escape(&a.0),
+                    a.1,
+                    b.1,
+                    (cb - ca) / ((b.1 - a.1) * 1e3) * 1e3
+                );
+            }
         }
     }
     for r in &results.reliability {
