@@ -6,7 +6,7 @@
 //! * [`sample_store`]: one finished sample on disk.
 //! * [`run_study`]: the shared parts, the sample plan, running the samples.
 //! * [`post_process`]: densities, statistics, spreads, transitions, reliability, comparison.
-//! * [`report`]: `report.html`.
+//! * [`report`]: the HTML report.
 
 pub mod post_process;
 pub mod report;

@@ -412,7 +412,7 @@ impl StudyFile {
             );
         }
         if let Some(h) = s.axle_lateral_force_n
-            && !(h > 0.0)
+            && (h <= 0.0 || h.is_nan())
         {
             return bad(format!("safety.axle_lateral_force_n = {h}: expected N > 0"));
         }
