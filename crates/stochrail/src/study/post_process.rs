@@ -10,7 +10,8 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use stochrail_pdem::extreme_value::{ExtremeValueSettings, equivalent_extreme_value_distribution};
 use stochrail_pdem::{
-    GdeeSettings, Grid, Histories, Limiter, default_cells, default_grid, default_range, solve_gdee,
+    Bandwidth, GdeeSettings, Grid, Histories, Limiter, default_cells, default_grid, default_range,
+    kernel_density, solve_gdee,
 };
 
 use super::responses::Response;
@@ -291,8 +292,17 @@ pub fn post_process(
             )?;
         } else {
             let started = std::time::Instant::now();
-            let histories = Histories::from_row_major(t.clone(), &values, n)?;
-            let stations: Vec<usize> = (0..t.len()).collect();
+            // The density evolves through every row at the channel pitch (the velocities of the
+            // GDEE are differences of the stored histories, so a coarser sampling would steepen
+            // the jumps of a rail taking the load) and is kept at the stations.
+            let mut all = Vec::with_capacity(rows * n);
+            for k in 0..rows {
+                for s in samples {
+                    all.push(s.response(r)[k]);
+                }
+            }
+            let histories = Histories::from_row_major(mileage.clone(), &all, n)?;
+            let stations = station_rows.clone();
             let cfl = GdeeSettings::default().cfl;
             let grid = match study.gdee.cells {
                 None => default_grid(&histories, &stations, cfl)?.0,
@@ -306,8 +316,18 @@ pub fn post_process(
                 limiter,
                 ..GdeeSettings::default()
             };
-            let evolution = solve_gdee(&histories, &probability, &grid, &stations, &settings)
-                .with_context(|| format!("response {}", resp.name))?;
+            let evolution = if study.gdee.method == "kernel" {
+                kernel_density(
+                    &histories,
+                    &probability,
+                    &grid,
+                    &stations,
+                    Bandwidth::Silverman,
+                )
+            } else {
+                solve_gdee(&histories, &probability, &grid, &stations, &settings)
+            }
+            .with_context(|| format!("response {}", resp.name))?;
             let results = DensityResults::new(evolution, &histories, &probability);
             gdee_s += started.elapsed().as_secs_f64();
             let e = &results.evolution;

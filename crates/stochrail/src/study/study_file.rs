@@ -184,6 +184,10 @@ pub struct ResponsesSection {
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct GdeeSection {
+    /// `tvd` (the GDEE by a TVD scheme, the seed's) or `kernel` (a kernel estimate of the same
+    /// weighted points, free of the scheme's numerical diffusion).
+    #[serde(default = "tvd")]
+    pub method: String,
     /// TVD limiter.
     #[serde(default = "superbee")]
     pub limiter: String,
@@ -198,6 +202,7 @@ pub struct GdeeSection {
 impl Default for GdeeSection {
     fn default() -> Self {
         Self {
+            method: tvd(),
             limiter: superbee(),
             station_pitch_m: station_pitch(),
             cells: None,
@@ -205,6 +210,9 @@ impl Default for GdeeSection {
     }
 }
 
+fn tvd() -> String {
+    "tvd".into()
+}
 fn superbee() -> String {
     "superbee".into()
 }
@@ -382,6 +390,12 @@ impl StudyFile {
             .map_err(|e| anyhow!("{name}: points.method: {e}"))?;
         if self.responses.names.is_empty() {
             return bad("responses.names: no response".into());
+        }
+        if self.gdee.method != "tvd" && self.gdee.method != "kernel" {
+            return bad(format!(
+                "gdee.method = \"{}\": expected \"tvd\" or \"kernel\"",
+                self.gdee.method
+            ));
         }
         self.gdee
             .limiter
