@@ -668,7 +668,8 @@ pub fn post_process(
             .zip(&probability)
             .filter(|(w, _)| **w > limit)
             .map(|(_, p)| p)
-            .sum();
+            .sum::<f64>()
+            + 0.0; // an empty sum is −0.0
         let failure = if monte_carlo {
             point_set
         } else {
