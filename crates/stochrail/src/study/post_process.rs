@@ -445,6 +445,23 @@ pub fn post_process(
             .iter()
             .map(|s| s.record.raw_max.get(r).copied().unwrap_or(f64::NAN))
             .fold(f64::NEG_INFINITY, f64::max);
+        // The summary looks at the turnout's panels (the whole run on plain track).
+        let (pa, pb) = panels.unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
+        let inside = |v: &[f64]| -> Vec<f64> {
+            v.iter()
+                .zip(&t)
+                .map(|(x, m)| if *m >= pa && *m <= pb { *x } else { f64::NAN })
+                .collect()
+        };
+        let (mean, std, spread, point_spread, range, sample_max, sample_min) = (
+            inside(&mean),
+            inside(&std),
+            inside(&spread),
+            inside(&point_spread),
+            inside(&range),
+            inside(&sample_max),
+            inside(&sample_min),
+        );
         let summary = ResponseSummary {
             name: resp.name.clone(),
             unit: resp.unit.clone(),

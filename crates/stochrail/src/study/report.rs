@@ -85,7 +85,7 @@ pub fn write_report(
         manifest["modal_hash"].as_str().unwrap_or("(rigid track)"),
     );
     // Findings.
-    h.push_str("<h2>Findings</h2>\n<ul>\n");
+    h.push_str("<h2>Findings</h2>\n<p>Over the turnout's panels (the whole run on plain track).</p>\n<ul>\n");
     for r in &results.responses {
         let _ = writeln!(
             h,
