@@ -145,7 +145,7 @@ fn an_interrupted_study_resumes_without_redoing_finished_samples() -> TestResult
     let first = study(&["study", path(&file), "--out", path(&part), "--shard", "1/3"]);
     assert!(first.status.success(), "{}", stderr(&first));
     assert!(!part.join("summary.csv").exists());
-    let again = study(&["study", path(&file), "--out", path(&part)]);
+    let again = study(&["study", path(&file), "--out", path(&part), "--resume"]);
     assert!(again.status.success(), "{}", stderr(&again));
     assert!(
         stderr(&again).contains("resuming, 5 samples already finished"),

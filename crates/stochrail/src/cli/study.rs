@@ -52,8 +52,12 @@ pub struct StudyArgs {
     #[arg(long, default_value_t = 20261213)]
     pub seed: u64,
     /// Start afresh: discard the samples already in the output folder.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "resume")]
     pub fresh: bool,
+    /// Skip the samples already finished in the output folder (the default when it holds the same
+    /// study; stated explicitly, a folder without that study is an error).
+    #[arg(long)]
+    pub resume: bool,
     /// With --method mc: compare the mean and std with a PDEM study's output folder.
     #[arg(long, value_name = "DIR")]
     pub compare: Option<PathBuf>,
@@ -171,6 +175,11 @@ pub fn run(args: &StudyArgs) -> Result<()> {
         }
     } else if args.fresh {
         discard(&out)?;
+    } else if args.resume && recorded_hashes(&out).is_none() {
+        bail!(
+            "--resume: {} holds no study to resume (no study.json)",
+            out.display()
+        );
     }
     eprintln!(
         "study {}: {} samples ({}), output in {}",
