@@ -424,9 +424,15 @@ pub fn post_process(
             &format!("{} ({})", resp.name, resp.unit),
         );
         plot.series.push(Series {
-            label: "p95 − p05".into(),
+            label: "p95 − p05 of the evolved density".into(),
             x: &t,
             y: &spread,
+            style: SeriesStyle::Line,
+        });
+        plot.series.push(Series {
+            label: "p95 − p05 of the weighted points".into(),
+            x: &t,
+            y: &point_spread,
             style: SeriesStyle::Line,
         });
         plot.series.push(Series {
