@@ -90,9 +90,9 @@ fn in_the_switch(system: &CoupledSystem) -> (CoupledSystem, stochrail_dynamics::
     (s, state)
 }
 
-#[divan::bench]
-fn step_whole_evaluation_flexible(bencher: Bencher) {
-    let (s, state) = in_the_switch(&systems().1);
+/// One evaluation of `system` with wheelset 1 in the switch panel.
+fn bench_evaluation(bencher: Bencher, system: &CoupledSystem) {
+    let (s, state) = in_the_switch(system);
     let mut e = s.evaluation();
     bencher.bench_local(|| {
         s.evaluate(0.0, black_box(&state.q), &state.v, &state.s, &mut e)
@@ -102,14 +102,13 @@ fn step_whole_evaluation_flexible(bencher: Bencher) {
 }
 
 #[divan::bench]
+fn step_whole_evaluation_flexible(bencher: Bencher) {
+    bench_evaluation(bencher, &systems().1);
+}
+
+#[divan::bench]
 fn step_contact_and_vehicle_rigid(bencher: Bencher) {
-    let (s, state) = in_the_switch(&systems().0);
-    let mut e = s.evaluation();
-    bencher.bench_local(|| {
-        s.evaluate(0.0, black_box(&state.q), &state.v, &state.s, &mut e)
-            .expect("evaluation");
-        e.acceleration[0]
-    });
+    bench_evaluation(bencher, &systems().0);
 }
 
 #[divan::bench]

@@ -333,44 +333,23 @@ impl CoupledSystem {
         let Some(flex) = &self.flexible else {
             return self.track.rails(side, mileage, buf, slots);
         };
-        match &self.track {
-            Track::Plain(t) => {
-                buf.clear();
-                buf.extend(t.sides[side].iter().cloned());
-                slots.clear();
-                slots.extend(0..t.sides[side].len());
-            }
-            Track::Turnout(t) => {
-                let s = if side == 0 { Side::Left } else { Side::Right };
-                t.turnout.rails_at(s, mileage, buf, slots);
-            }
-        }
         let nv = self.vehicle.dof();
-        let model = &flex.model;
-        let mut basis = RailBasis::default();
-        for (rail, &slot) in buf.iter_mut().zip(slots.iter()) {
-            let li = flex.line_of[side][slot];
-            basis.fill(flex, li, mileage);
-            if !basis.valid {
-                continue;
-            }
-            let line = &model.structure.lines[li];
-            let axis = line.axis_y_at(mileage);
-            let y = last_y
-                .get(slot)
-                .copied()
-                .filter(|y| y.is_finite())
-                .unwrap_or(axis);
-            let (u, vel) = basis.motion(y - axis, line.section.axis_below_top, &q[nv..], &v[nv..]);
-            rail.u_offset += rail.side.sign() * u[0];
-            rail.z_offset += u[1];
-            rail.velocity = vel;
-        }
+        // Off the hot path (the equilibrium): a throw-away mode basis.
+        let mut basis = Vec::new();
+        self.flexible_rails(
+            flex,
+            side,
+            mileage,
+            (&q[nv..], &v[nv..]),
+            (last_y, &mut basis),
+            buf,
+            slots,
+        );
         buf
     }
 
-    /// The hot-path form of [`Self::placed_rails`] on flexible track: also evaluates the modes at
-    /// each rail point into `basis`, for the generalised forces after the contact.
+    /// [`Self::placed_rails`] on flexible track, keeping the modes evaluated at each rail point in
+    /// `basis` for the generalised forces after the contact (the hot path reuses its buffers).
     #[allow(clippy::too_many_arguments)]
     fn flexible_rails(
         &self,
@@ -406,7 +385,11 @@ impl CoupledSystem {
             }
             let line = &model.structure.lines[li];
             let axis = line.axis_y_at(mileage);
-            let y = Some(last_y[slot]).filter(|y| y.is_finite()).unwrap_or(axis);
+            let y = last_y
+                .get(slot)
+                .copied()
+                .filter(|y| y.is_finite())
+                .unwrap_or(axis);
             let (u, vel) = b.motion(y - axis, line.section.axis_below_top, p, pdot);
             rail.u_offset += rail.side.sign() * u[0];
             rail.z_offset += u[1];

@@ -94,12 +94,7 @@ fn equilibrium_deflection_matches_the_direct_static_solution() {
     let c = s.lines[li].component;
     let (k, _) = s.component_matrices(c);
     let nd = k.n;
-    let mut dense = faer::Mat::<f64>::zeros(nd, nd);
-    for r in 0..nd {
-        for j in k.row_start[r]..k.row_start[r + 1] {
-            dense[(r, k.columns[j])] = k.values[j];
-        }
-    }
+    let dense = k.to_dense();
     let mut rhs = faer::Mat::<f64>::zeros(nd, 1);
     let h = s.lines[li].section.axis_below_top;
     for i in 0..4 {

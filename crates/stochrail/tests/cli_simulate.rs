@@ -3,7 +3,7 @@
 //! line or flag; exit code 2).
 
 mod common;
-use common::{stderr, stdout, stochrail, write};
+use common::{path, stderr, stdout, stochrail, write};
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
 
@@ -29,10 +29,6 @@ fn table(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
         })
         .collect();
     (header, rows)
-}
-
-fn path(p: &std::path::Path) -> &str {
-    p.to_str().unwrap_or_default()
 }
 
 #[test]

@@ -4,7 +4,7 @@
 //! has one, and bad study files.
 
 mod common;
-use common::{stderr, stochrail};
+use common::{path, stderr, stochrail};
 
 use std::path::{Path, PathBuf};
 
@@ -31,10 +31,6 @@ names = ["ws1_y", "ws1_left_q", "ws1_yq", "ws1_axle_lateral_force"]
 [extra]
 inside_distance_m = [1.350, 1.356]
 "#;
-
-fn path(p: &Path) -> &str {
-    p.to_str().unwrap_or_default()
-}
 
 fn write_study(dir: &Path, text: &str) -> PathBuf {
     let p = dir.join("study.toml");

@@ -2,13 +2,9 @@
 //! models: short plain track, low cut-off), and their bad input.
 
 mod common;
-use common::{stderr, stdout, stochrail};
+use common::{path, stderr, stdout, stochrail};
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
-
-fn path(p: &std::path::Path) -> &str {
-    p.to_str().unwrap_or_default()
-}
 
 #[test]
 fn track_modes_lists_ascending_frequencies_and_plots_shapes() -> TestResult {

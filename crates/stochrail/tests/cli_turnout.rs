@@ -2,13 +2,9 @@
 //! to end, and their bad input.
 
 mod common;
-use common::{stderr, stdout, stochrail};
+use common::{path, stderr, stdout, stochrail};
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
-
-fn path(p: &std::path::Path) -> &str {
-    p.to_str().unwrap_or_default()
-}
 
 #[test]
 fn a_turnout_run_writes_per_rail_channels_transitions_and_figures() -> TestResult {

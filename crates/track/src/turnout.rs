@@ -369,6 +369,14 @@ impl Turnout {
         )
     }
 
+    /// From the start of the first panel to the end of the last (m from the toe); `None` without
+    /// panels.
+    pub fn panel_span(&self) -> Option<(f64, f64)> {
+        let from = self.panels.iter().map(|p| p.from_m).reduce(f64::min)?;
+        let to = self.panels.iter().map(|p| p.to_m).reduce(f64::max)?;
+        Some((from, to))
+    }
+
     /// The rail names of `side`.
     pub fn names(&self, side: Side) -> &[Arc<str>] {
         &self.rail_names[side_index(side)]

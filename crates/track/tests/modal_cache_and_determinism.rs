@@ -68,23 +68,7 @@ fn cache_reads_back_exactly_and_keys_on_the_inputs() {
     if let Some(p) = stiffer.supports.get_mut("plain") {
         p.rail_pad_vertical_n_m *= 1.01;
     }
-    let s3 = stochrail_track::structure::model::TrackStructure::build(
-        &stiffer,
-        &[
-            stochrail_track::structure::model::LineGeometry {
-                name: "left".into(),
-                side: stochrail_contact::Side::Left,
-                axis_y: &|_| AXES[0],
-            },
-            stochrail_track::structure::model::LineGeometry {
-                name: "right".into(),
-                side: stochrail_contact::Side::Right,
-                axis_y: &|_| AXES[1],
-            },
-        ],
-        "test",
-    )
-    .expect("builds");
+    let s3 = stochrail_track::structure::plain_structure_of(&stiffer, AXES).expect("builds");
     assert_ne!(modal_hash(&s3, &stiffer), first.hash);
     // A damaged file is recomputed, not trusted.
     std::fs::write(&files[0], b"STOCHRAIL-MODES1 garbage").expect("write");

@@ -116,20 +116,7 @@ fn an_unrestrained_rail_is_refused_by_the_cholesky_of_k() {
     if let Some(p) = file.supports.get_mut("plain") {
         p.rail_pad_lateral_n_m = 0.0;
     }
-    let geometry = [
-        stochrail_track::structure::model::LineGeometry {
-            name: "left".into(),
-            side: stochrail_contact::Side::Left,
-            axis_y: &|_| 0.753,
-        },
-        stochrail_track::structure::model::LineGeometry {
-            name: "right".into(),
-            side: stochrail_contact::Side::Right,
-            axis_y: &|_| -0.753,
-        },
-    ];
-    let s = stochrail_track::structure::model::TrackStructure::build(&file, &geometry, "test")
-        .expect("builds");
+    let s = stochrail_track::structure::plain_structure_of(&file, [0.753, -0.753]).expect("builds");
     let e =
         stochrail_track::structure::modal::ModalModel::compute(s, 500.0, &|_| 0.02, String::new())
             .expect_err("singular");

@@ -53,12 +53,7 @@ fn whole_turnout_stiffness_is_positive_definite() {
     for c in 0..s.components.len() {
         let (k, _) = s.component_matrices(c);
         let n = k.n;
-        let mut dense = faer::Mat::<f64>::zeros(n, n);
-        for r in 0..n {
-            for e in k.row_start[r]..k.row_start[r + 1] {
-                dense[(r, k.columns[e])] = k.values[e];
-            }
-        }
+        let dense = k.to_dense();
         println!("component {c}: {n} DOFs");
         assert!(
             dense.llt(faer::Side::Lower).is_ok(),
@@ -140,23 +135,7 @@ fn pinned_pinned_frequency_on_rigid_supports() {
         if let Some(s) = file.supports.get_mut("plain") {
             s.rail_pad_vertical_n_m = 1e11;
         }
-        let s = TrackStructure::build(
-            &file,
-            &[
-                stochrail_track::structure::model::LineGeometry {
-                    name: "left".into(),
-                    side: stochrail_contact::Side::Left,
-                    axis_y: &|_| AXES[0],
-                },
-                stochrail_track::structure::model::LineGeometry {
-                    name: "right".into(),
-                    side: stochrail_contact::Side::Right,
-                    axis_y: &|_| AXES[1],
-                },
-            ],
-            "test",
-        )
-        .expect("builds");
+        let s = stochrail_track::structure::plain_structure_of(&file, AXES).expect("builds");
         let model = modes(&file, s);
         let li = model.structure.line("left").expect("left");
         let comp = &model.components[model.structure.lines[li].component];

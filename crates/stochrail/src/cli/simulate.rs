@@ -387,13 +387,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     }
     .start_at(sim.start_m);
     let system = if sim.track == TrackKind::Flexible {
-        // The model must carry every wheelset over the whole run.
-        let layout = &system.vehicle.layout;
-        let behind = (0..stochrail_vehicle::WHEELSETS)
-            .map(|i| layout.wheelset_x(i) - layout.wheelset_x(0))
-            .fold(0.0, f64::min);
-        let range = (sim.start_m + behind - 5.0, sim.start_m + sim.length_m + 5.0);
-        let flex = flexible_track_for(&system, &args.model, args.fmax, range)?;
+        let flex = flexible_track_for(&system, &args.model, args.fmax, sim.length_m)?;
         let model = &flex.model;
         sim.track_model = Some(serde_json::json!({
             "hash": model.hash,

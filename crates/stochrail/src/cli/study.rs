@@ -13,8 +13,8 @@ use crate::study::post_process::{compare_with_pdem, post_process};
 use crate::study::report::write_report;
 use crate::study::responses::available;
 use crate::study::run_study::{
-    EXTRA_BASE, PlannedSample, SampleMethod, Shared, finished_with_hash, plan, recorded_hashes,
-    run_samples, study_hash, write_plan_manifest,
+    EXTRA_BASE, PlannedSample, SampleMethod, Shared, finished_with_hash, missing_samples, plan,
+    recorded_hashes, run_samples, study_hash, write_plan_manifest,
 };
 use crate::study::sample_store::{read_sample, samples_dir};
 use crate::study::study_file::{StudyFile, StudySource};
@@ -233,12 +233,7 @@ pub fn run(args: &StudyArgs) -> Result<()> {
     };
     run_samples(&shared, &study, &extra_plan, &hash, &dir, "extra runs")?;
     let samples_s = samples_started.elapsed().as_secs_f64();
-    let done = finished_with_hash(&dir, &hash);
-    let missing: Vec<usize> = planned
-        .iter()
-        .map(|p| p.index)
-        .filter(|i| !done.contains(i))
-        .collect();
+    let missing = missing_samples(&planned, &dir, &hash);
     if !missing.is_empty() {
         eprintln!(
             "study: {ran} samples run here; {} of {} finished in {} — run the other shards, then `stochrail merge`",
@@ -291,18 +286,7 @@ fn finish(
         .iter()
         .filter_map(|p| read_sample(&dir, p.index).ok())
         .collect();
-    let panels = shared.turnout.as_ref().map(|t| {
-        (
-            t.panels
-                .iter()
-                .map(|p| p.from_m)
-                .fold(f64::INFINITY, f64::min),
-            t.panels
-                .iter()
-                .map(|p| p.to_m)
-                .fold(f64::NEG_INFINITY, f64::max),
-        )
-    });
+    let panels = shared.turnout.as_ref().and_then(|t| t.panel_span());
     let monte_carlo = matches!(method, SampleMethod::MonteCarlo { .. });
     let results = post_process(
         study,
@@ -497,12 +481,7 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
             }
         }
     }
-    let done = finished_with_hash(&target, &hash);
-    let missing: Vec<usize> = planned
-        .iter()
-        .map(|p| p.index)
-        .filter(|i| !done.contains(i))
-        .collect();
+    let missing = missing_samples(&planned, &target, &hash);
     if !missing.is_empty() {
         bail!(
             "merge: {} of {} samples missing (first: {:?}); run their shards first",
@@ -519,19 +498,8 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
     light.run.track = "rigid".into();
     let mut shared = Shared::build(&light, &args.model)?;
     shared.modal_hash = hashes[0].1.clone();
+    // The extra runs came along with the finished samples copied above.
     let extra_plan: Vec<PlannedSample> = extras(&study);
-    for d in &args.dirs {
-        let src = samples_dir(d);
-        for p in &extra_plan {
-            let name = format!("sample_{:07}.json", p.index);
-            if src != target && src.join(&name).exists() {
-                for ext in ["bin", "json"] {
-                    let n = format!("sample_{:07}.{ext}", p.index);
-                    std::fs::copy(src.join(&n), target.join(&n))?;
-                }
-            }
-        }
-    }
     finish(
         &study,
         &shared,

@@ -390,19 +390,10 @@ fn stiffness(args: &StiffnessArgs) -> Result<()> {
         )?;
     }
     // The variation along the turnout's panels (or the whole plain track), per rail.
-    let (a, b) = match &turnout {
-        Some(t) => (
-            t.panels
-                .iter()
-                .map(|p| p.from_m)
-                .fold(f64::INFINITY, f64::min),
-            t.panels
-                .iter()
-                .map(|p| p.to_m)
-                .fold(f64::NEG_INFINITY, f64::max),
-        ),
-        None => (f64::NEG_INFINITY, f64::INFINITY),
-    };
+    let (a, b) = turnout
+        .as_ref()
+        .and_then(|t| t.panel_span())
+        .unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
     for line in &s.lines {
         let sel: Vec<_> = rows
             .iter()

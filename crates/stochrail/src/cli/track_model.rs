@@ -67,14 +67,21 @@ impl ModelArgs {
     }
 }
 
-/// The flexible track under `system`'s rails (its plain track or turnout), covering at least
-/// [lo, hi] m; reports the model on stderr.
+/// The flexible track under `system`'s rails (its plain track or turnout), carrying every wheelset
+/// over a run of `length` m from the system's start (5 m margin each end); reports the model on
+/// stderr. The range is in mileage, so it does not depend on the speed.
 pub fn flexible_track_for(
     system: &CoupledSystem,
     args: &ModelArgs,
     fmax: Option<f64>,
-    (lo, hi): (f64, f64),
+    length: f64,
 ) -> Result<FlexibleTrack> {
+    let layout = &system.vehicle.layout;
+    let behind = (0..stochrail_vehicle::WHEELSETS)
+        .map(|i| layout.wheelset_x(i) - layout.wheelset_x(0))
+        .fold(0.0, f64::min);
+    let start = system.wheelset_mileage(0.0, 0, 0.0);
+    let (lo, hi) = (start + behind - 5.0, start + length + 5.0);
     let cache = args.cache_dir();
     let started = std::time::Instant::now();
     let flex = match &system.track {

@@ -10,8 +10,8 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use stochrail_pdem::extreme_value::{ExtremeValueSettings, equivalent_extreme_value_distribution};
 use stochrail_pdem::{
-    Bandwidth, GdeeSettings, Grid, Histories, Limiter, default_cells, default_grid, default_range,
-    kernel_density, solve_gdee,
+    Bandwidth, GdeeSettings, Grid, Histories, Limiter, default_grid, default_range, kernel_density,
+    solve_gdee,
 };
 
 use super::responses::Response;
@@ -308,7 +308,6 @@ pub fn post_process(
                 None => default_grid(&histories, &stations, cfl)?.0,
                 Some(c) => {
                     let (lo, hi) = default_range(&histories);
-                    let _ = default_cells(&histories, &stations, lo, hi, cfl);
                     Grid::new(lo, hi, c)?
                 }
             };
@@ -792,11 +791,7 @@ pub fn compare_with_pdem(
             pdem.iter().map(|r| r.2).collect(),
             mc.iter().map(|r| r.2).collect(),
         ];
-        for (which, label, a, b) in [
-            (0, "mean", &cols[0], &cols[1]),
-            (1, "std", &cols[2], &cols[3]),
-        ] {
-            let _ = which;
+        for (label, a, b) in [("mean", &cols[0], &cols[1]), ("std", &cols[2], &cols[3])] {
             let mut plot = LinePlot::new(
                 &format!("{}: {label}, PDEM vs Monte Carlo", resp.name),
                 "mileage from the switch toe (m)",

@@ -151,18 +151,11 @@ impl Shared {
         };
         let system = system.start_at(r.start_m);
         let flexible = if r.track == "flexible" {
-            let layout = &system.vehicle.layout;
-            let behind = (0..stochrail_vehicle::WHEELSETS)
-                .map(|i| layout.wheelset_x(i) - layout.wheelset_x(0))
-                .fold(0.0, f64::min);
-            // The model must also carry the fastest and slowest sample: the range is in mileage,
-            // which does not depend on the speed.
-            let range = (r.start_m + behind - 5.0, r.start_m + r.length_m + 5.0);
             let mut model = model.clone();
             if let Some(h) = r.element_m {
                 model.element = Some(h);
             }
-            Some(flexible_track_for(&system, &model, r.fmax_hz, range)?)
+            Some(flexible_track_for(&system, &model, r.fmax_hz, r.length_m)?)
         } else {
             None
         };
@@ -405,6 +398,16 @@ pub fn finished_with_hash(dir: &Path, hash: &str) -> Vec<usize> {
     finished(dir)
         .into_iter()
         .filter(|&i| read_record(dir, i).is_some_and(|r| r.study_hash == hash))
+        .collect()
+}
+
+/// The indices of `planned` not yet finished in `dir` with the study's hash.
+pub fn missing_samples(planned: &[PlannedSample], dir: &Path, hash: &str) -> Vec<usize> {
+    let done = finished_with_hash(dir, hash);
+    planned
+        .iter()
+        .map(|p| p.index)
+        .filter(|i| !done.contains(i))
         .collect()
 }
 

@@ -26,5 +26,5 @@ pub use section::RailSection;
 pub use structure_file::StructureFile;
 pub use track_model::{
     DEFAULT_PLAIN_LENGTH, StructureOptions, axis_y_of, plain_structure, plain_structure_file,
-    turnout_structure,
+    plain_structure_of, turnout_structure,
 };

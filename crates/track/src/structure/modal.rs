@@ -12,7 +12,7 @@ use faer::linalg::triangular_solve::{
 };
 use faer::{Mat, Par, Side};
 
-use super::model::{PointInterpolation, SymmetricMatrix, TrackStructure};
+use super::model::{PointInterpolation, TrackStructure};
 use crate::error::TrackError;
 
 /// Largest accepted mode residual.
@@ -171,17 +171,6 @@ fn symmetric_eigen(
     Ok(((0..n).map(|i| s[i]).collect(), u))
 }
 
-/// Dense copy of a sparse symmetric matrix.
-fn dense(a: &SymmetricMatrix) -> Mat<f64> {
-    let mut m = Mat::<f64>::zeros(a.n, a.n);
-    for r in 0..a.n {
-        for k in a.row_start[r]..a.row_start[r + 1] {
-            m[(r, a.columns[k])] = a.values[k];
-        }
-    }
-    m
-}
-
 fn reduce_component(
     structure: &TrackStructure,
     c: usize,
@@ -200,7 +189,7 @@ fn reduce_component(
     // Jacobi scaling D = diag(K)^(-1/2): rotations and translations, beams and pads, on one
     // scale before the factorisation (the problem is the same, φ = D φ̃).
     let scale: Vec<f64> = (0..n).map(|d| 1.0 / k.get(d, d).sqrt()).collect();
-    let mut kd = dense(&k);
+    let mut kd = k.to_dense();
     for i in 0..n {
         for j in 0..n {
             kd[(i, j)] *= scale[i] * scale[j];
@@ -223,7 +212,7 @@ fn reduce_component(
         )));
     }
     // A = L⁻¹ M L⁻ᵀ = L⁻¹ (L⁻¹ M)ᵀ, M symmetric.
-    let mut x = dense(&m);
+    let mut x = m.to_dense();
     for i in 0..n {
         for j in 0..n {
             x[(i, j)] *= scale[i] * scale[j];

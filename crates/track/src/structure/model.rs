@@ -777,6 +777,17 @@ impl SymmetricMatrix {
         }
     }
 
+    /// The dense copy (for the dense factorisations).
+    pub fn to_dense(&self) -> faer::Mat<f64> {
+        let mut m = faer::Mat::<f64>::zeros(self.n, self.n);
+        for r in 0..self.n {
+            for k in self.row_start[r]..self.row_start[r + 1] {
+                m[(r, self.columns[k])] = self.values[k];
+            }
+        }
+        m
+    }
+
     /// Entry (i, j).
     pub fn get(&self, i: usize, j: usize) -> f64 {
         (self.row_start[i]..self.row_start[i + 1])

@@ -63,13 +63,8 @@ pub fn seat_stiffness(structure: &TrackStructure) -> Result<Vec<SeatStiffness>, 
         }
         let (k, _) = structure.component_matrices(c);
         let n = k.n;
-        let mut kd = Mat::<f64>::zeros(n, n);
-        for r in 0..n {
-            for e in k.row_start[r]..k.row_start[r + 1] {
-                kd[(r, k.columns[e])] = k.values[e];
-            }
-        }
-        let llt = kd
+        let llt = k
+            .to_dense()
             .llt(Side::Lower)
             .map_err(|_| TrackError::Modal("stiffness matrix not positive definite".to_string()))?;
         let local = |d: usize| structure.dof_component[d].1;

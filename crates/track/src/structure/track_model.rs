@@ -81,6 +81,16 @@ pub fn plain_structure(
     axis_y: [f64; 2],
 ) -> Result<(StructureFile, TrackStructure), TrackError> {
     let file = plain_structure_file(options)?;
+    let s = plain_structure_of(&file, axis_y)?;
+    Ok((file, s))
+}
+
+/// The plain-track model of a (possibly edited) plain-track description `file`: lines `left` and
+/// `right` with their axes at `axis_y` (track y).
+pub fn plain_structure_of(
+    file: &StructureFile,
+    axis_y: [f64; 2],
+) -> Result<TrackStructure, TrackError> {
     let (l, r) = (move |_: f64| axis_y[0], move |_: f64| axis_y[1]);
     let geometry = [
         LineGeometry {
@@ -94,8 +104,7 @@ pub fn plain_structure(
             axis_y: &r,
         },
     ];
-    let s = TrackStructure::build(&file, &geometry, "built-in plain track")?;
-    Ok((file, s))
+    TrackStructure::build(file, &geometry, "built-in plain track")
 }
 
 /// The turnout's model, from its `[structure]` with `options` applied.
