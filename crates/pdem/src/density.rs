@@ -15,12 +15,14 @@ pub struct MassBalance {
     pub absorbed: f64,
     /// Mass dropped by the moving window where the density fell below the trim tolerance.
     pub trimmed: f64,
+    /// Mass in the atom of a mixed distribution (see [`crate::atom`]).
+    pub in_atom: f64,
 }
 
 impl MassBalance {
     /// Sum of all terms: the total probability, conserved by the scheme.
     pub fn total(&self) -> f64 {
-        self.in_grid + self.through_edges + self.absorbed + self.trimmed
+        self.in_grid + self.through_edges + self.absorbed + self.trimmed + self.in_atom
     }
 
     pub(crate) fn add(&mut self, other: &MassBalance) {
@@ -28,6 +30,7 @@ impl MassBalance {
         self.through_edges += other.through_edges;
         self.absorbed += other.absorbed;
         self.trimmed += other.trimmed;
+        self.in_atom += other.in_atom;
     }
 }
 

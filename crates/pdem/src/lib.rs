@@ -21,7 +21,11 @@
 //! Units: the crate is unit-agnostic. The evolution coordinate `t` may be time (s) or mileage (m); the
 //! response `x` carries the unit of the histories it is given.
 
+pub mod atom;
 pub mod cases;
+pub mod cdf;
+pub mod characteristics;
+pub mod comoving;
 pub mod density;
 pub mod discrepancy;
 pub mod distribution;
@@ -37,9 +41,15 @@ pub mod limiter;
 pub mod monte_carlo;
 mod point_evolution;
 pub mod point_set;
+pub mod station_density;
 pub mod statistics;
 pub mod voronoi;
 
+pub use atom::AtomRule;
+pub use cdf::Cdf;
+pub use characteristics::{CharacteristicsSettings, PointParameters, characteristics_density};
+pub use comoving::{TvdSettings, solve_gdee_comoving};
+pub use station_density::{Atom, DensityField, FieldMethod, StationDensity};
 pub use density::{DensityEvolution, MassBalance, SolverStatistics};
 pub use distribution::Distribution;
 pub use error::PdemError;

@@ -1,6 +1,7 @@
 //! Statistics of a density on the grid, and the exact moments of a point set.
 
 use crate::grid::Grid;
+use crate::station_density::Atom;
 
 /// The quantile levels written by default: p01, p05, p50, p95, p99.
 pub const STANDARD_QUANTILES: [f64; 5] = [0.01, 0.05, 0.5, 0.95, 0.99];
@@ -16,6 +17,8 @@ pub struct DensityStatistics {
     pub std: f64,
     /// Quantiles at the requested levels (conditional on being on the grid).
     pub quantiles: Vec<f64>,
+    /// The atom of a mixed distribution (included in the mass, moments and quantiles).
+    pub atom: Option<Atom>,
 }
 
 /// Statistics of the density `row` on `grid`.
@@ -39,6 +42,7 @@ pub fn density_statistics(grid: &Grid, row: &[f64], quantiles: &[f64]) -> Densit
             mean: f64::NAN,
             std: f64::NAN,
             quantiles: vec![f64::NAN; quantiles.len()],
+            atom: None,
         };
     }
     let mean = first / mass;
@@ -57,6 +61,7 @@ pub fn density_statistics(grid: &Grid, row: &[f64], quantiles: &[f64]) -> Densit
         mean,
         std: var.max(0.0).sqrt(),
         quantiles,
+        atom: None,
     }
 }
 

@@ -207,7 +207,12 @@ impl Shared {
 /// The hash of a study and its sample plan: a resumed or merged study must match it.
 pub fn study_hash(study: &StudyFile, method: SampleMethod, planned: &[PlannedSample]) -> String {
     let mut h = Sha256::new();
-    h.update(serde_json::to_string(study).unwrap_or_default().as_bytes());
+    // The GDEE settings only shape the post-processing: samples stay valid when they change.
+    let samples_only = StudyFile {
+        gdee: super::study_file::GdeeSection::default(),
+        ..study.clone()
+    };
+    h.update(serde_json::to_string(&samples_only).unwrap_or_default().as_bytes());
     h.update(format!("{method:?}").as_bytes());
     for p in planned {
         for v in &p.parameters {
