@@ -82,9 +82,7 @@ mod tests {
         let h = Histories::from_fn(t, 3, |q, t| if t > 3.0 + q as f64 { 5.0 + t } else { 0.0 })?;
         assert_eq!(atom_value(&h, AtomRule::Auto), Some(0.0));
         assert_eq!(atom_value(&h, AtomRule::None), None);
-        let smooth = Histories::from_fn((0..10).map(f64::from).collect(), 3, |q, t| {
-            q as f64 + t
-        })?;
+        let smooth = Histories::from_fn((0..10).map(f64::from).collect(), 3, |q, t| q as f64 + t)?;
         assert_eq!(atom_value(&smooth, AtomRule::Auto), None);
         Ok(())
     }

@@ -333,7 +333,8 @@ fn gradient_norm(
 
 fn solve_small(a: &mut [f64], b: &mut [f64], s: usize) -> Option<Vec<f64>> {
     for col in 0..s {
-        let pivot = (col..s).max_by(|&i, &j| a[i * s + col].abs().total_cmp(&a[j * s + col].abs()))?;
+        let pivot =
+            (col..s).max_by(|&i, &j| a[i * s + col].abs().total_cmp(&a[j * s + col].abs()))?;
         if a[pivot * s + col].abs() < 1e-300 {
             return None;
         }

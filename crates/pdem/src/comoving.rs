@@ -146,7 +146,7 @@ fn check_settings(s: &TvdSettings) -> Result<(), PdemError> {
             "2 ≤ min ≤ max",
         );
     }
-    if !(s.max_cells_across <= 1e6) {
+    if s.max_cells_across.is_nan() || s.max_cells_across > 1e6 {
         return bad("most cells across the cloud", s.max_cells_across, "≤ 1e6");
     }
     if !(s.rezone_factor.is_finite() && s.rezone_factor > 1.0) {
@@ -204,7 +204,11 @@ impl Frame {
                 (Some(a), Some(b)) => b - a,
                 _ => 0.0,
             };
-            widest = if free.is_empty() { 0.0 } else { widest.max(range) };
+            widest = if free.is_empty() {
+                0.0
+            } else {
+                widest.max(range)
+            };
             let coarsest_needed = widest / settings.max_cells_across;
             if range > 0.0 {
                 gaps.clear();

@@ -42,11 +42,7 @@ pub struct StationDensity {
 impl StationDensity {
     /// The CDF of the whole distribution (continuous part and atom).
     pub fn cdf(&self) -> Cdf {
-        let atoms: Vec<(f64, f64)> = self
-            .atom
-            .iter()
-            .map(|a| (a.value, a.probability))
-            .collect();
+        let atoms: Vec<(f64, f64)> = self.atom.iter().map(|a| (a.value, a.probability)).collect();
         match &self.exact {
             Some(e) => Cdf::from_pieces(&e.pieces, &atoms),
             None => {
@@ -243,7 +239,9 @@ fn resample(d: &StationDensity, cells: usize, row: &mut [f64]) -> Grid {
         None => {
             let first = d.values.iter().position(|v| *v != 0.0);
             let last = d.values.iter().rposition(|v| *v != 0.0);
-            first.zip(last).map(|(f, l)| (d.grid.edge(f), d.grid.edge(l + 1)))
+            first
+                .zip(last)
+                .map(|(f, l)| (d.grid.edge(f), d.grid.edge(l + 1)))
         }
     };
     let Some(g) = support.and_then(|(lo, hi)| support_grid(lo, hi, cells)) else {

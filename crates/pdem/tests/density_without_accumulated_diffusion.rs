@@ -5,9 +5,8 @@
 
 use stochrail_pdem::cases::ExponentialDecay;
 use stochrail_pdem::{
-    CharacteristicsSettings, DensityField, GdeeSettings, Histories, PdemError,
-    PointParameters, TvdSettings, characteristics_density, default_grid, solve_gdee,
-    solve_gdee_comoving,
+    CharacteristicsSettings, DensityField, GdeeSettings, Histories, PdemError, PointParameters,
+    TvdSettings, characteristics_density, default_grid, solve_gdee, solve_gdee_comoving,
 };
 
 /// θ uniform on [0, 1] by `n` equal cells: midpoints and equal probabilities.
@@ -149,9 +148,13 @@ fn load_take_up_gives_the_exact_atom_and_jump() -> Result<(), PdemError> {
     let (theta, p) = uniform_points(n);
     let rows = 3001;
     let t: Vec<f64> = (0..rows).map(|k| k as f64 * 1e-3).collect();
-    let h = Histories::from_fn(t.clone(), n, |q, t| {
-        if t >= 1.0 + theta[q] { load } else { 0.0 }
-    })?;
+    let h = Histories::from_fn(
+        t.clone(),
+        n,
+        |q, t| {
+            if t >= 1.0 + theta[q] { load } else { 0.0 }
+        },
+    )?;
     let stations: Vec<usize> = (0..rows).step_by(50).collect();
     let tvd = solve_gdee_comoving(&h, &p, &stations, &TvdSettings::default())?;
     let chars = characteristics(&h, &theta, &p, &stations)?;
@@ -172,7 +175,11 @@ fn load_take_up_gives_the_exact_atom_and_jump() -> Result<(), PdemError> {
             );
             let st = d.statistics(&[0.5]);
             let exact_std = load * (loaded * (1.0 - loaded)).sqrt();
-            assert!((st.mean - load * loaded).abs() < 1e-9 * load, "t = {}", t[k]);
+            assert!(
+                (st.mean - load * loaded).abs() < 1e-9 * load,
+                "t = {}",
+                t[k]
+            );
             // The loaded part is a point mass at L, which the TVD grid holds in one or two cells
             // of the floor width; the characteristics keep it exact.
             assert!(
@@ -186,7 +193,11 @@ fn load_take_up_gives_the_exact_atom_and_jump() -> Result<(), PdemError> {
                 let (lo, hi) = cdf.support().unwrap_or((0.0, 0.0));
                 // The stated margins: none for the characteristics, the smeared delta's cells for
                 // the TVD.
-                let margin = if d.exact.is_some() { 1e-9 * load } else { 4.0 * d.grid.dx() };
+                let margin = if d.exact.is_some() {
+                    1e-9 * load
+                } else {
+                    4.0 * d.grid.dx()
+                };
                 assert!(lo >= -margin && hi <= load + margin, "support {lo}..{hi}");
             }
         }
@@ -241,8 +252,17 @@ fn ramped_take_up_matches_the_exact_mixed_distribution() -> Result<(), PdemError
     // move the mean): it smears it over its cells, and the KS distance to a CDF with a jump is
     // then about half the jump. Its moments stay right.
     for (s, &k) in stations.iter().enumerate() {
-        let (a, b) = (tvd.densities[s].statistics(&[]), chars.densities[s].statistics(&[]));
-        assert!((a.mean - b.mean).abs() < 0.005 * load, "t = {}: {} vs {}", t[k], a.mean, b.mean);
+        let (a, b) = (
+            tvd.densities[s].statistics(&[]),
+            chars.densities[s].statistics(&[]),
+        );
+        assert!(
+            (a.mean - b.mean).abs() < 0.005 * load,
+            "t = {}: {} vs {}",
+            t[k],
+            a.mean,
+            b.mean
+        );
     }
     Ok(())
 }
@@ -260,7 +280,8 @@ fn characteristics_converge_to_the_exact_density() -> Result<(), PdemError> {
         let cdf = field.densities[0].cdf();
         // Exact CDF of x0 e^{−Θt}: P(X ≤ x) = P(Θ ≥ −ln(x/x0)/t).
         let t = 2.0;
-        let exact = |x: f64| ((case.b - (-(x / case.x0).ln() / t)) / (case.b - case.a)).clamp(0.0, 1.0);
+        let exact =
+            |x: f64| ((case.b - (-(x / case.x0).ln() / t)) / (case.b - case.a)).clamp(0.0, 1.0);
         let (lo, hi) = (case.x0 * (-case.b * t).exp(), case.x0 * (-case.a * t).exp());
         let ks = (0..=4000)
             .map(|i| {
@@ -318,7 +339,11 @@ fn characteristics_in_two_dimensions_give_the_triangular_density() -> Result<(),
         })
         .fold(0.0, f64::max);
     let st = field.densities[0].statistics(&[]);
-    eprintln!("2-D sum: KS {ks:.4}, std {:.5} (exact {:.5})", st.std, 6f64.sqrt().recip());
+    eprintln!(
+        "2-D sum: KS {ks:.4}, std {:.5} (exact {:.5})",
+        st.std,
+        6f64.sqrt().recip()
+    );
     assert!(ks < 0.01, "KS {ks}");
     assert!((st.std / 6f64.sqrt().recip() - 1.0).abs() < 0.02);
     Ok(())
@@ -346,4 +371,3 @@ fn one_and_two_threads_give_bitwise_equal_fields() -> Result<(), PdemError> {
     assert_eq!(a, b);
     Ok(())
 }
-

@@ -4,9 +4,10 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use anyhow::Result;
+use anyhow::{Result, bail};
 use stochrail_pdem::{
-    DensityEvolution, DensityStatistics, Histories, STANDARD_QUANTILES, point_set_moments,
+    DensityEvolution, DensityField, DensityStatistics, FieldMethod, Grid, Histories,
+    STANDARD_QUANTILES, point_set_moments,
 };
 
 use crate::io::atomic::write_atomically;
@@ -42,10 +43,16 @@ fn label(name: &str, units: Option<&str>) -> String {
     }
 }
 
+/// The columns of `stats.csv` after the coordinate.
+pub const STATS_COLUMNS: &str = "mean,std,p01,p05,p50,p95,p99,mass,atom_value,atom_probability,point_mean,point_std,mass_through_edges,mass_absorbed,mass_trimmed";
+
+/// Cells of each station's grid in files and figures when the stations have grids of their own.
+pub const OUTPUT_CELLS: usize = 200;
+
 /// The density with its statistics at every station.
 pub struct DensityResults {
     /// The density.
-    pub evolution: DensityEvolution,
+    pub field: DensityField,
     /// Statistics of the density at each station (quantiles at [`STANDARD_QUANTILES`]).
     pub stats: Vec<DensityStatistics>,
     /// Exact point-set mean and std at each station.
@@ -53,13 +60,30 @@ pub struct DensityResults {
 }
 
 impl DensityResults {
-    /// Computes the statistics of `evolution` and the point-set moments of `histories`.
+    /// Computes the statistics of a fixed-grid `evolution` and the point-set moments.
     pub fn new(evolution: DensityEvolution, histories: &Histories, probability: &[f64]) -> Self {
-        let stats = (0..evolution.station_count())
-            .map(|s| evolution.statistics_at(s, &STANDARD_QUANTILES))
+        let method = if evolution.bandwidth.is_empty() {
+            FieldMethod::TvdFixedGrid
+        } else {
+            FieldMethod::Kernel
+        };
+        Self::from_field(
+            DensityField::from_evolution(evolution, method),
+            histories,
+            probability,
+        )
+    }
+
+    /// Computes the statistics of `field` (of the whole distribution, atom included) and the
+    /// point-set moments of `histories`.
+    pub fn from_field(field: DensityField, histories: &Histories, probability: &[f64]) -> Self {
+        let stats = field
+            .densities
+            .iter()
+            .map(|d| d.statistics(&STANDARD_QUANTILES))
             .collect();
         let mut row = Vec::with_capacity(histories.points());
-        let point_moments = evolution
+        let point_moments = field
             .stations
             .iter()
             .map(|&k| {
@@ -68,51 +92,79 @@ impl DensityResults {
             })
             .collect();
         Self {
-            evolution,
+            field,
             stats,
             point_moments,
         }
     }
 
-    /// Writes `stats.csv`: `t,mean,std,p01,p05,p50,p95,p99,mass` (the first column named after the
-    /// evolution coordinate when `coordinate_name` is given), then the point-set moments and the
-    /// rest of the mass balance.
+    /// The station grids and densities written to files and drawn: each station's own grid of
+    /// [`OUTPUT_CELLS`] cells, or the common grid of a fixed-grid method.
+    pub fn output_grids(&self) -> (Vec<Grid>, Vec<f64>) {
+        self.field.on_station_grids(OUTPUT_CELLS)
+    }
+
+    /// The worst |total mass − Σ P| over the stations.
+    pub fn worst_mass_error(&self, total: f64) -> f64 {
+        self.field
+            .densities
+            .iter()
+            .map(|d| (d.mass.total() - total).abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// Writes `stats.csv`: `t,mean,std,p01,p05,p50,p95,p99,mass,atom_value,atom_probability` (the
+    /// first column named after the evolution coordinate), then the point-set moments and the rest
+    /// of the mass balance. Mean, std and quantiles are those of the whole distribution, atom
+    /// included; `mass` is its total probability; the atom columns are empty where there is none.
     pub fn write_stats_csv(&self, path: &Path, coordinate_name: &str) -> Result<()> {
         let mut out = String::new();
-        let _ = writeln!(
-            out,
-            "{coordinate_name},mean,std,p01,p05,p50,p95,p99,mass,point_mean,point_std,mass_through_edges,mass_absorbed,mass_trimmed"
-        );
+        let _ = writeln!(out, "{coordinate_name},{STATS_COLUMNS}");
         for (s, st) in self.stats.iter().enumerate() {
-            let m = &self.evolution.mass[s];
+            let m = &self.field.densities[s].mass;
             let (pm, ps) = self.point_moments[s];
-            let _ = write!(out, "{},{},{}", self.evolution.t[s], st.mean, st.std);
+            let _ = write!(out, "{},{},{}", self.field.t[s], st.mean, st.std);
             for q in &st.quantiles {
                 let _ = write!(out, ",{q}");
             }
+            let (av, ap) = match st.atom {
+                Some(a) => (a.value.to_string(), a.probability.to_string()),
+                None => (String::new(), String::new()),
+            };
             let _ = writeln!(
                 out,
-                ",{},{pm},{ps},{},{},{}",
+                ",{},{av},{ap},{pm},{ps},{},{},{}",
                 st.mass, m.through_edges, m.absorbed, m.trimmed
             );
         }
         write_atomically(path, out.as_bytes())
     }
 
-    /// Writes `pdf.nc`: the density on the (station, x) grid with coordinate variables, the
-    /// statistics and the mass balance per station (CF-1.8).
+    /// Writes `pdf.nc`: the density per station with its coordinates, the statistics, the atom
+    /// and the mass balance per station (CF-1.8). A field on one common grid has the coordinate
+    /// variable `x(x)`; a field whose stations have grids of their own has dimensions
+    /// `(station, cell)` and the auxiliary coordinate `x(station, cell)`.
     pub fn write_netcdf(&self, path: &Path, axes: &Axes, global: &[(&str, String)]) -> Result<()> {
-        let e = &self.evolution;
-        let x = e.grid.centres();
+        let e = &self.field;
+        let (grids, density) = self.output_grids();
+        let common = e.common_grid().is_some();
+        let cells = grids.first().map_or(0, |g| g.cells());
+        let x: Vec<f64> = if common {
+            grids.first().map(|g| g.centres()).unwrap_or_default()
+        } else {
+            grids.iter().flat_map(|g| g.centres()).collect()
+        };
         let column = |f: &dyn Fn(usize) -> f64| (0..e.station_count()).map(f).collect::<Vec<f64>>();
         let mean = column(&|s| self.stats[s].mean);
         let std = column(&|s| self.stats[s].std);
         let quantiles: Vec<Vec<f64>> = (0..STANDARD_QUANTILES.len())
             .map(|i| column(&|s| self.stats[s].quantiles[i]))
             .collect();
-        let mass = column(&|s| e.mass[s].in_grid);
-        let edges = column(&|s| e.mass[s].through_edges);
-        let absorbed = column(&|s| e.mass[s].absorbed);
+        let mass = column(&|s| e.densities[s].mass.in_grid);
+        let edges = column(&|s| e.densities[s].mass.through_edges);
+        let absorbed = column(&|s| e.densities[s].mass.absorbed);
+        let atom_value = column(&|s| self.stats[s].atom.map_or(f64::NAN, |a| a.value));
+        let atom_probability = column(&|s| self.stats[s].atom.map_or(0.0, |a| a.probability));
         let point_mean = column(&|s| self.point_moments[s].0);
         let point_std = column(&|s| self.point_moments[s].1);
         let with_units = |long: &str, units: Option<&str>| {
@@ -125,6 +177,23 @@ impl DensityResults {
         let x_units = axes.x_units.as_deref();
         let pdf_units = x_units.map(|u| format!("1/{u}"));
         let quantile_names = ["p01", "p05", "p50", "p95", "p99"];
+        let (cell_dim, x_dims): (&str, &[&str]) = if common {
+            ("x", &["x"])
+        } else {
+            ("cell", &["station", "cell"])
+        };
+        let pdf_dims: &[&str] = if common {
+            &["station", "x"]
+        } else {
+            &["station", "cell"]
+        };
+        let mut pdf_attributes = with_units(
+            &format!("probability density of {} (continuous part)", axes.x_name),
+            pdf_units.as_deref(),
+        );
+        if !common {
+            pdf_attributes.push(("coordinates", "t x".to_string()));
+        }
         let mut variables = vec![
             Variable {
                 name: "t",
@@ -134,30 +203,30 @@ impl DensityResults {
             },
             Variable {
                 name: "x",
-                dims: &["x"],
+                dims: x_dims,
                 data: &x,
                 attributes: with_units(&format!("{} (cell centres)", axes.x_name), x_units),
             },
             Variable {
                 name: "pdf",
-                dims: &["station", "x"],
-                data: &e.density,
-                attributes: with_units(
-                    &format!("probability density of {}", axes.x_name),
-                    pdf_units.as_deref(),
-                ),
+                dims: pdf_dims,
+                data: &density,
+                attributes: pdf_attributes,
             },
             Variable {
                 name: "mean",
                 dims: &["station"],
                 data: &mean,
-                attributes: with_units("mean of the density", x_units),
+                attributes: with_units("mean of the distribution (atom included)", x_units),
             },
             Variable {
                 name: "std",
                 dims: &["station"],
                 data: &std,
-                attributes: with_units("standard deviation of the density", x_units),
+                attributes: with_units(
+                    "standard deviation of the distribution (atom included)",
+                    x_units,
+                ),
             },
         ];
         for (name, data) in quantile_names.iter().zip(&quantiles) {
@@ -165,15 +234,30 @@ impl DensityResults {
                 name,
                 dims: &["station"],
                 data,
-                attributes: with_units(&format!("quantile {name} of the density"), x_units),
+                attributes: with_units(&format!("quantile {name} of the distribution"), x_units),
             });
         }
+        let mut atom_value_attributes =
+            with_units("value taken with positive probability (atom)", x_units);
+        atom_value_attributes.push(("_FillValue", "NaN".to_string()));
         variables.extend([
             Variable {
                 name: "mass",
                 dims: &["station"],
                 data: &mass,
-                attributes: with_units("probability on the grid", Some("1")),
+                attributes: with_units("probability of the continuous part", Some("1")),
+            },
+            Variable {
+                name: "atom_value",
+                dims: &["station"],
+                data: &atom_value,
+                attributes: with_units("value taken with positive probability (atom)", x_units),
+            },
+            Variable {
+                name: "atom_probability",
+                dims: &["station"],
+                data: &atom_probability,
+                attributes: with_units("probability of the atom", Some("1")),
             },
             Variable {
                 name: "mass_through_edges",
@@ -203,17 +287,25 @@ impl DensityResults {
                 attributes: with_units("probability-weighted std of the point values", x_units),
             },
         ]);
+        let _ = atom_value_attributes;
         let mut attrs = vec![
             ("Conventions", "CF-1.8".to_string()),
             ("source", format!("stochrail {}", env!("CARGO_PKG_VERSION"))),
-            ("grid_lo", e.grid.lo().to_string()),
-            ("grid_hi", e.grid.hi().to_string()),
-            ("grid_cells", e.grid.cells().to_string()),
+            ("method", format!("{:?}", e.method)),
         ];
+        if let Some(g) = e.common_grid() {
+            attrs.extend([
+                ("grid_lo", g.lo().to_string()),
+                ("grid_hi", g.hi().to_string()),
+                ("grid_cells", g.cells().to_string()),
+            ]);
+        } else {
+            attrs.push(("grid_cells", cells.to_string()));
+        }
         attrs.extend(global.iter().cloned());
         write_netcdf(
             path,
-            &[("station", e.station_count()), ("x", e.grid.cells())],
+            &[("station", e.station_count()), (cell_dim, cells)],
             &variables,
             &attrs,
         )
@@ -229,19 +321,62 @@ impl DensityResults {
         colormap: Colormap,
         extra: Vec<Curve>,
     ) -> Result<()> {
-        let e = &self.evolution;
+        self.write_figure_with(
+            png,
+            svg,
+            axes,
+            title,
+            colormap,
+            extra,
+            &FigureOptions::default(),
+        )
+    }
+
+    /// Draws the density map with the mean and p05/p95 curves and the `extra` curves.
+    ///
+    /// A field on one common grid is drawn as it is, with one colour scale. A field whose stations
+    /// have grids of their own (sized to the local spread) is drawn on a common display grid that
+    /// covers every station: each station's probability per display cell (the atom added to its
+    /// cell) divided by the largest at that station, so that a narrow density shows as brightly
+    /// as a wide one. With `envelope_window`, p05 and p95 are drawn as their lower and upper
+    /// envelopes over that window, which keeps curves that oscillate within it readable.
+    #[allow(clippy::too_many_arguments)]
+    pub fn write_figure_with(
+        &self,
+        png: &Path,
+        svg: &Path,
+        axes: &Axes,
+        title: &str,
+        colormap: Colormap,
+        extra: Vec<Curve>,
+        options: &FigureOptions,
+    ) -> Result<()> {
+        let e = &self.field;
         let mean: Vec<f64> = self.stats.iter().map(|s| s.mean).collect();
-        let p05: Vec<f64> = self.stats.iter().map(|s| s.quantiles[1]).collect();
-        let p95: Vec<f64> = self.stats.iter().map(|s| s.quantiles[3]).collect();
+        let mut p05: Vec<f64> = self.stats.iter().map(|s| s.quantiles[1]).collect();
+        let mut p95: Vec<f64> = self.stats.iter().map(|s| s.quantiles[3]).collect();
+        let band_label = match options.envelope_window {
+            Some(w) => {
+                p05 = running_envelope(&e.t, &p05, w, f64::min);
+                p95 = running_envelope(&e.t, &p95, w, f64::max);
+                format!("p05, p95 (envelopes over {w} m)")
+            }
+            None => "p05, p95".to_string(),
+        };
+        let thin = options.envelope_window.is_some();
         let mut curves = vec![
             Curve {
                 label: "mean".into(),
                 t: &e.t,
                 y: &mean,
-                style: CurveStyle::Solid,
+                style: if thin {
+                    CurveStyle::Thin
+                } else {
+                    CurveStyle::Solid
+                },
             },
             Curve {
-                label: "p05, p95".into(),
+                label: band_label,
                 t: &e.t,
                 y: &p05,
                 style: CurveStyle::Dotted,
@@ -254,22 +389,136 @@ impl DensityResults {
             },
         ];
         curves.extend(extra);
+        let (display, colour_limit, colour_label) = match e.common_grid() {
+            Some(g) => {
+                let (_, density) = self.output_grids();
+                (
+                    (g, density),
+                    None,
+                    match axes.x_units.as_deref() {
+                        Some(u) => format!("probability density (1/{u})"),
+                        None => "probability density".to_string(),
+                    },
+                )
+            }
+            None => (
+                self.display_grid(&curves)?,
+                Some(1.0),
+                "probability per cell / largest at the station".to_string(),
+            ),
+        };
+        let (grid, density) = display;
         let mut figure = DensityMapFigure::new(DensityMap {
             t: &e.t,
-            x_lo: e.grid.lo(),
-            x_hi: e.grid.hi(),
-            cells: e.grid.cells(),
-            density: &e.density,
+            x_lo: grid.lo(),
+            x_hi: grid.hi(),
+            cells: grid.cells(),
+            density: &density,
         });
         figure.curves = curves;
         figure.title = title.to_string();
         figure.t_label = axes.t_label();
         figure.x_label = axes.x_label();
-        figure.colour_label = match axes.x_units.as_deref() {
-            Some(u) => format!("probability density (1/{u})"),
-            None => "probability density".to_string(),
-        };
+        figure.colour_label = colour_label;
+        figure.colour_limit = colour_limit;
         figure.colormap = colormap;
         write_density_map(&figure, Some(png), Some(svg))
     }
+
+    /// The field on one display grid over every station's support, its atoms and the curves: per
+    /// station the probability of each display cell (atom included) over the largest.
+    fn display_grid(&self, curves: &[Curve]) -> Result<(Grid, Vec<f64>)> {
+        let (grids, density) = self.output_grids();
+        let n = grids.first().map_or(0, |g| g.cells());
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for (s, g) in grids.iter().enumerate() {
+            let row = &density[s * n..(s + 1) * n];
+            if row.iter().any(|v| *v > 0.0) {
+                lo = lo.min(g.lo());
+                hi = hi.max(g.hi());
+            }
+            if let Some(a) = self.stats[s].atom {
+                lo = lo.min(a.value);
+                hi = hi.max(a.value);
+            }
+        }
+        for c in curves {
+            for &y in c.y.iter().filter(|y| y.is_finite()) {
+                lo = lo.min(y);
+                hi = hi.max(y);
+            }
+        }
+        if !(lo.is_finite() && hi.is_finite()) {
+            bail!("the density is empty at every station: nothing to draw");
+        }
+        let span = if hi > lo {
+            hi - lo
+        } else {
+            lo.abs().max(1e-12)
+        };
+        let (lo, hi) = (lo - 0.03 * span, hi + 0.03 * span);
+        let grid = Grid::new(lo, hi, DISPLAY_CELLS)?;
+        let mut out = vec![0.0; self.field.station_count() * DISPLAY_CELLS];
+        let dx = grid.dx();
+        for (s, g) in grids.iter().enumerate() {
+            let row = &mut out[s * DISPLAY_CELLS..(s + 1) * DISPLAY_CELLS];
+            let src = &density[s * n..(s + 1) * n];
+            let gdx = g.dx();
+            for (i, &v) in src.iter().enumerate() {
+                if v <= 0.0 {
+                    continue;
+                }
+                let (a, b) = (g.edge(i), g.edge(i + 1));
+                let j0 = (((a - lo) / dx).floor().max(0.0) as usize).min(DISPLAY_CELLS - 1);
+                let j1 = (((b - lo) / dx).floor().max(0.0) as usize).min(DISPLAY_CELLS - 1);
+                for (j, cell) in row.iter_mut().enumerate().take(j1 + 1).skip(j0) {
+                    let overlap = (b.min(grid.edge(j + 1)) - a.max(grid.edge(j))).max(0.0);
+                    *cell += v * gdx * overlap / (b - a);
+                }
+            }
+            if let Some(a) = self.stats[s].atom {
+                let j = (((a.value - lo) / dx).floor().max(0.0) as usize).min(DISPLAY_CELLS - 1);
+                row[j] += a.probability;
+            }
+            let top = row.iter().copied().fold(0.0, f64::max);
+            if top > 0.0 {
+                for v in row.iter_mut() {
+                    *v /= top;
+                }
+            }
+        }
+        Ok((grid, out))
+    }
+}
+
+/// Cells of the display grid of a field with per-station grids.
+const DISPLAY_CELLS: usize = 700;
+
+/// Options of [`DensityResults::write_figure_with`].
+#[derive(Debug, Clone, Default)]
+pub struct FigureOptions {
+    /// Draw p05/p95 as their envelopes over this window (units of the evolution coordinate).
+    pub envelope_window: Option<f64>,
+}
+
+/// The running extreme (`pick` = min or max) of `y` over a centred window of width `w` in `t`.
+pub fn running_envelope(t: &[f64], y: &[f64], w: f64, pick: fn(f64, f64) -> f64) -> Vec<f64> {
+    let mut out = Vec::with_capacity(y.len());
+    let (mut a, mut b) = (0, 0);
+    for (i, &ti) in t.iter().enumerate() {
+        while t[a] < ti - 0.5 * w {
+            a += 1;
+        }
+        while b + 1 < t.len() && t[b + 1] <= ti + 0.5 * w {
+            b += 1;
+        }
+        let v = y[a..=b.max(i)]
+            .iter()
+            .copied()
+            .filter(|v| v.is_finite())
+            .reduce(pick)
+            .unwrap_or(f64::NAN);
+        out.push(v);
+    }
+    out
 }

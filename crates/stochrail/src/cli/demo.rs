@@ -192,7 +192,7 @@ pub fn run(args: &DemoPdemArgs) -> Result<()> {
 
     if !args.no_plot {
         let exact_mean: Vec<f64> = results
-            .evolution
+            .field
             .t
             .iter()
             .map(|&t| if t > 0.0 { CASE.mean(t) } else { CASE.x0 })
@@ -205,7 +205,7 @@ pub fn run(args: &DemoPdemArgs) -> Result<()> {
             args.colormap,
             vec![Curve {
                 label: "exact mean".into(),
-                t: &results.evolution.t,
+                t: &results.field.t,
                 y: &exact_mean,
                 style: CurveStyle::Dashed,
             }],
@@ -246,7 +246,7 @@ fn write_inputs(
 
 /// The density at t = 1 and t = 2 against the exact density.
 fn plot_sections(args: &DemoPdemArgs, results: &DensityResults, kernel: &[f64]) -> Result<()> {
-    let grid = results.evolution.grid;
+    let grid = results.field.densities[0].grid;
     let x = grid.centres();
     let fine: Vec<f64> = (0..=2000)
         .map(|i| grid.lo() + (grid.hi() - grid.lo()) * i as f64 / 2000.0)
@@ -264,7 +264,7 @@ fn plot_sections(args: &DemoPdemArgs, results: &DensityResults, kernel: &[f64]) 
         owned.push((
             format!("PDEM (TVD), t = {t} s"),
             x.clone(),
-            results.evolution.row(k).to_vec(),
+            results.field.densities[k].values.clone(),
             SeriesStyle::Markers,
         ));
         owned.push((

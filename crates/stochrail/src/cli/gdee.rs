@@ -6,22 +6,31 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use stochrail_pdem::{
-    Bandwidth, Barriers, GdeeSettings, Grid, Histories, Limiter, default_cells, default_grid,
-    default_range, evenly_spaced_stations, kernel_density, solve_gdee,
+    Bandwidth, Barriers, CharacteristicsSettings, DensityField, FieldMethod, GdeeSettings, Grid,
+    Histories, Limiter, PointParameters, TvdSettings, characteristics_density, default_cells,
+    default_grid, default_range, evenly_spaced_stations, kernel_density, solve_gdee,
+    solve_gdee_comoving,
 };
 
 use crate::density_results::{Axes, DensityResults};
 use crate::io::atomic::write_atomically;
 use crate::io::histories_csv::{HistoryTable, read_histories_csv, unit_from_name};
 use crate::io::netcdf::{is_netcdf, open_netcdf, read_variable};
-use crate::io::probabilities::{check_sum, read_probabilities_csv};
+use crate::io::probabilities::{check_sum, read_parameters_csv, read_probabilities_csv};
 use crate::plot::Colormap;
 
 /// How the density is estimated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Method {
-    /// Finite differences: the two-sided flux-limited TVD scheme (Li & Chen).
+    /// Exact characteristics: each point's probability carried along its trajectory over the
+    /// image of its probability cell (needs the points' parameters: the `theta_*` columns of the
+    /// probabilities file, as `stochrail points` writes them); atoms reported apart.
+    Characteristics,
+    /// The two-sided flux-limited TVD scheme (Li & Chen) in the frame of the point cloud, on
+    /// per-station grids sized from its spread; atoms reported apart.
     Tvd,
+    /// The seed's TVD scheme on one fixed grid (--cells, --range, --barriers, --full-grid).
+    TvdFixed,
     /// Kernel (δ-sequence) estimate with Silverman's bandwidth (or --bandwidth).
     Kernel,
 }
@@ -53,7 +62,7 @@ pub struct GdeeArgs {
     #[arg(long, default_value = "superbee", value_parser = parse_limiter)]
     pub limiter: Limiter,
     /// Estimation method.
-    #[arg(long, value_enum, default_value_t = Method::Tvd)]
+    #[arg(long, value_enum, default_value_t = Method::Characteristics)]
     pub method: Method,
     /// Output stations: K stations evenly spaced over the rows, snapped to rows, both ends included
     /// [default: every input row].
@@ -304,9 +313,60 @@ pub fn run(args: &GdeeArgs) -> Result<()> {
     settings.cfl = args.cfl;
     settings.barriers = barriers;
 
+    if matches!(args.method, Method::Characteristics | Method::Tvd)
+        && (args.cells.is_some()
+            || args.range.is_some()
+            || args.barriers.is_some()
+            || args.full_grid)
+    {
+        bail!(
+            "--cells, --range, --barriers and --full-grid set the fixed grid: they need --method tvd-fixed (or kernel)"
+        );
+    }
     let solve_started = Instant::now();
-    let evolution = match args.method {
-        Method::Tvd => solve_gdee(&histories, &probability, &grid, &stations, &settings)?,
+    let field = match args.method {
+        Method::Characteristics => {
+            let Some(p) = &args.probabilities else {
+                bail!(
+                    "{}: --method characteristics needs the points' parameters: give --probabilities P.csv with theta_* columns (as stochrail points writes them)",
+                    args.input.display()
+                );
+            };
+            let (dimension, values) = read_parameters_csv(p)?;
+            if values.len() != dimension * histories.points() {
+                bail!(
+                    "{}: {} parameter rows, but {} has {} point columns",
+                    p.display(),
+                    values.len() / dimension.max(1),
+                    args.input.display(),
+                    histories.points()
+                );
+            }
+            characteristics_density(
+                &histories,
+                &probability,
+                PointParameters {
+                    dimension,
+                    values: &values,
+                },
+                &stations,
+                &CharacteristicsSettings::default(),
+            )?
+        }
+        Method::Tvd => solve_gdee_comoving(
+            &histories,
+            &probability,
+            &stations,
+            &TvdSettings {
+                limiter: args.limiter,
+                cfl: args.cfl,
+                ..TvdSettings::default()
+            },
+        )?,
+        Method::TvdFixed => DensityField::from_evolution(
+            solve_gdee(&histories, &probability, &grid, &stations, &settings)?,
+            FieldMethod::TvdFixedGrid,
+        ),
         Method::Kernel => {
             if barriers != Barriers::default() {
                 bail!(
@@ -317,14 +377,17 @@ pub fn run(args: &GdeeArgs) -> Result<()> {
                 Some(h) => Bandwidth::Fixed(h),
                 None => Bandwidth::Silverman,
             };
-            kernel_density(&histories, &probability, &grid, &stations, bw)?
+            DensityField::from_evolution(
+                kernel_density(&histories, &probability, &grid, &stations, bw)?,
+                FieldMethod::Kernel,
+            )
         }
     };
     let solve_seconds = solve_started.elapsed().as_secs_f64();
 
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("{}: cannot create the output folder", args.out.display()))?;
-    let results = DensityResults::new(evolution, &histories, &probability);
+    let results = DensityResults::from_field(field, &histories, &probability);
     let units = args
         .units
         .clone()
@@ -339,11 +402,16 @@ pub fn run(args: &GdeeArgs) -> Result<()> {
         x_units: units,
     };
     let method = match args.method {
-        Method::Tvd if args.full_grid => {
+        Method::Characteristics => "exact characteristics".to_string(),
+        Method::Tvd => format!(
+            "TVD in the frame of the point cloud with per-point sub-cycling, limiter {}",
+            args.limiter
+        ),
+        Method::TvdFixed if args.full_grid => {
             format!("published full-grid TVD, limiter {}", args.limiter)
         }
-        Method::Tvd => format!(
-            "windowed TVD with per-point sub-cycling, limiter {}",
+        Method::TvdFixed => format!(
+            "windowed TVD on one grid with per-point sub-cycling, limiter {}",
             args.limiter
         ),
         Method::Kernel => "kernel (Gaussian, cell-exact)".to_string(),
@@ -371,13 +439,9 @@ pub fn run(args: &GdeeArgs) -> Result<()> {
     }
     let write_seconds = write_started.elapsed().as_secs_f64();
 
-    let e = &results.evolution;
-    let worst_mass = e
-        .mass
-        .iter()
-        .map(|m| (m.total() - probability.iter().sum::<f64>()).abs())
-        .fold(0.0, f64::max);
-    let last = e.mass[e.mass.len() - 1];
+    let e = &results.field;
+    let worst_mass = results.worst_mass_error(probability.iter().sum::<f64>());
+    let last = e.densities[e.station_count() - 1].mass;
     let manifest = serde_json::json!({
         "program": format!("stochrail {}", env!("CARGO_PKG_VERSION")),
         "command": std::env::args().collect::<Vec<_>>(),

@@ -300,7 +300,7 @@ fn finish(
     )?;
     let baseline = static_baseline(study, shared)?;
     let comparison = match compare {
-        Some(d) => compare_with_pdem(out, d, &shared.responses)?,
+        Some(d) => compare_with_pdem(out, d, study, &shared.responses, &samples)?,
         None => Vec::new(),
     };
     let post_s = post_started.elapsed().as_secs_f64();
@@ -322,9 +322,7 @@ fn finish(
         "quasi_static_transitions": baseline.iter().map(|(label, d, c)| serde_json::json!({
             "transition": label, "inside_distance_m": d, "crossover_m": c,
         })).collect::<Vec<_>>(),
-        "comparison_with_pdem": comparison.iter().map(|(n, m, s)| serde_json::json!({
-            "response": n, "max_mean_difference": m, "max_std_difference": s,
-        })).collect::<Vec<_>>(),
+        "comparison_with_pdem": comparison,
         "timings_s": {
             "shared_parts_incl_modal_model": shared_s,
             "samples_wall_this_run": samples_s,

@@ -55,3 +55,31 @@ pub fn check_sum(path: &Path, probability: &mut [f64], normalize: bool) -> Resul
     }
     Ok(())
 }
+
+/// Reads the parameter columns `theta_1`, `theta_2`, … of `path` (as `stochrail points` writes
+/// them): the dimension and the values point-major.
+pub fn read_parameters_csv(path: &Path) -> Result<(usize, Vec<f64>)> {
+    let mut table = CsvTable::open(path)?;
+    let columns: Vec<usize> = table
+        .header()
+        .iter()
+        .enumerate()
+        .filter(|(_, h)| h.starts_with("theta_"))
+        .map(|(i, _)| i)
+        .collect();
+    if columns.is_empty() {
+        bail!(
+            "{}:1: no parameter column theta_1, theta_2, … in the header (columns: {})",
+            path.display(),
+            table.header().iter().collect::<Vec<_>>().join(", ")
+        );
+    }
+    let mut out = Vec::new();
+    let mut record = csv::StringRecord::new();
+    while let Some(line) = table.next_row(&mut record)? {
+        for &c in &columns {
+            out.push(table.number(line, c, &record[c])?);
+        }
+    }
+    Ok((columns.len(), out))
+}

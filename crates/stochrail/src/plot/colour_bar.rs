@@ -38,6 +38,7 @@ impl ColourBar {
         colormap: Colormap,
         limit: Option<f64>,
         label: &str,
+        clipped: bool,
         height: u32,
         s: Scale,
     ) -> Result<Self> {
@@ -45,7 +46,8 @@ impl ColourBar {
         let n = ((f64::from(height) * 0.65) / (55.0 * s.factor())).max(3.0) as usize;
         let ticks = AxisTicks::new(0.0, top, n);
         let title = match limit {
-            Some(_) => ticks.title(&format!("{label}, {CLIP_NOTE}")),
+            Some(_) if clipped => ticks.title(&format!("{label}, {CLIP_NOTE}")),
+            Some(_) => ticks.title(label),
             None => format!("{label} (zero everywhere)"),
         };
         let tick_font = s.text(TICK_PX);

@@ -49,11 +49,24 @@ pub enum CurveStyle {
     Dashed,
     /// A dotted light-grey line.
     Dotted,
+    /// A thin solid white line (for curves that oscillate within a few pixels).
+    Thin,
+    /// A thin dashed white line.
+    ThinDashed,
 }
 
 impl CurveStyle {
     fn stroke(self, s: Scale) -> Stroke {
         let casing = RGBColor(0, 0, 0).mix(0.6);
+        if matches!(self, Self::Thin | Self::ThinDashed) {
+            let width = s.stroke(1.5).max(1);
+            return Stroke {
+                colour: WHITE.to_rgba(),
+                width,
+                dash: (self == Self::ThinDashed).then(|| (s.stroke(10.0), s.stroke(6.0))),
+                casing: Some((casing, width + 2 * s.stroke(1.0).max(1))),
+            };
+        }
         let (colour, dash) = match self {
             Self::Solid => (WHITE, None),
             Self::Dashed => (WHITE, Some((s.stroke(16.0), s.stroke(9.0)))),
@@ -61,6 +74,7 @@ impl CurveStyle {
                 RGBColor(205, 205, 205),
                 Some((s.stroke(4.0), s.stroke(6.0))),
             ),
+            Self::Thin | Self::ThinDashed => (WHITE, None),
         };
         // Odd widths, so the casing shows equally on both sides.
         let width = s.stroke(3.0) | 1;
@@ -91,6 +105,9 @@ pub struct DensityMapFigure<'a> {
     pub colour_label: String,
     /// Colour map of the density.
     pub colormap: Colormap,
+    /// Upper limit of the colour scale; `None` takes the 99.5th percentile of the positive values
+    /// (and says so on the colour bar).
+    pub colour_limit: Option<f64>,
     /// Width of the PNG and of the SVG canvas, pixels.
     pub width: u32,
     /// Height of the PNG and of the SVG canvas, pixels.
@@ -109,6 +126,7 @@ impl<'a> DensityMapFigure<'a> {
             x_label: "x".to_owned(),
             colour_label: "probability density".to_owned(),
             colormap: Colormap::Jet,
+            colour_limit: None,
             width: DEFAULT_WIDTH,
             height: DEFAULT_HEIGHT,
         }
@@ -150,7 +168,7 @@ pub fn write_density_map(
     let figure = Prepared {
         fig,
         s,
-        limit: upper_limit(fig.map.density),
+        limit: fig.colour_limit.or_else(|| upper_limit(fig.map.density)),
     };
     let size = (fig.width, fig.height);
     if let Some(path) = png {
@@ -212,6 +230,7 @@ impl Prepared<'_, '_> {
             fig.colormap,
             self.limit,
             &fig.colour_label,
+            fig.colour_limit.is_none(),
             fig.height,
             s,
         )?;

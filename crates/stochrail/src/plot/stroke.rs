@@ -4,7 +4,7 @@ use std::fmt::Display;
 
 use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
-use plotters::element::{DashedPathElement, PathElement};
+use plotters::element::PathElement;
 use plotters::prelude::{DrawingArea, DrawingBackend};
 use plotters::style::{Color, RGBAColor, ShapeStyle};
 
@@ -66,14 +66,88 @@ impl Stroke {
     ) -> Result<()> {
         let style: ShapeStyle = colour.stroke_width(width);
         match self.dash {
-            None => area.draw(&PathElement::new(path.to_vec(), style)),
-            Some((dash, gap)) => area.draw(&DashedPathElement::new(
-                path.iter().copied(),
-                dash,
-                gap,
-                style,
-            )),
+            None => area
+                .draw(&PathElement::new(path.to_vec(), style))
+                .map_err(drawing_error),
+            // Dashes are cut here rather than by plotters' dashed path, which draws stray lines
+            // across the figure for long polylines of short segments.
+            Some((dash, gap)) => {
+                for piece in dashes(path, f64::from(dash.max(1)), f64::from(gap.max(1))) {
+                    area.draw(&PathElement::new(piece, style))
+                        .map_err(drawing_error)?;
+                }
+                Ok(())
+            }
         }
-        .map_err(drawing_error)
+    }
+}
+
+/// The dashes of the polyline `path`: pieces of length `dash` separated by gaps of length `gap`,
+/// measured along the line.
+fn dashes(path: &[(i32, i32)], dash: f64, gap: f64) -> Vec<Vec<(i32, i32)>> {
+    let mut out = Vec::new();
+    let mut current: Vec<(i32, i32)> = Vec::new();
+    // Position within the dash–gap period, and whether we are in a dash.
+    let (mut left, mut on) = (dash, true);
+    for w in path.windows(2) {
+        let (p, q) = (
+            (f64::from(w[0].0), f64::from(w[0].1)),
+            (f64::from(w[1].0), f64::from(w[1].1)),
+        );
+        let len = ((q.0 - p.0).powi(2) + (q.1 - p.1).powi(2)).sqrt();
+        let mut s = 0.0;
+        let at = |s: f64| {
+            let f = if len > 0.0 { s / len } else { 0.0 };
+            (
+                (p.0 + f * (q.0 - p.0)).round() as i32,
+                (p.1 + f * (q.1 - p.1)).round() as i32,
+            )
+        };
+        if on && current.is_empty() {
+            current.push(at(0.0));
+        }
+        while len - s > left {
+            s += left;
+            if on {
+                current.push(at(s));
+                if current.len() >= 2 {
+                    out.push(std::mem::take(&mut current));
+                }
+                current.clear();
+                left = gap;
+            } else {
+                current.push(at(s));
+                left = dash;
+            }
+            on = !on;
+        }
+        left -= len - s;
+        if on {
+            current.push(at(len));
+        }
+    }
+    if current.len() >= 2 {
+        out.push(current);
+    }
+    out
+}
+
+#[cfg(test)]
+mod dash_tests {
+    use super::dashes;
+
+    #[test]
+    fn dashes_follow_the_line() {
+        // A straight 100 px line, dash 10, gap 5: dashes start every 15 px.
+        let d = dashes(&[(0, 0), (50, 0), (100, 0)], 10.0, 5.0);
+        assert_eq!(d.len(), 7);
+        assert_eq!(d[0].first(), Some(&(0, 0)));
+        assert_eq!(d[0].last(), Some(&(10, 0)));
+        assert_eq!(d[1].first(), Some(&(15, 0)));
+        assert!(
+            d.iter()
+                .flatten()
+                .all(|p| p.0 >= 0 && p.0 <= 100 && p.1 == 0)
+        );
     }
 }

@@ -8,6 +8,7 @@
 //! * [`post_process`]: densities, statistics, spreads, transitions, reliability, comparison.
 //! * [`report`]: the HTML report.
 
+pub mod density_method;
 pub mod post_process;
 pub mod report;
 pub mod responses;

@@ -8,16 +8,15 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
+use stochrail_pdem::atom::atom_value;
 use stochrail_pdem::extreme_value::{ExtremeValueSettings, equivalent_extreme_value_distribution};
-use stochrail_pdem::{
-    Bandwidth, GdeeSettings, Grid, Histories, Limiter, default_grid, default_range, kernel_density,
-    solve_gdee,
-};
+use stochrail_pdem::{AtomRule, Histories};
 
+use super::density_method::{ALL_METHODS, evolve, method_name};
 use super::responses::Response;
 use super::sample_store::Sample;
 use super::study_file::StudyFile;
-use crate::density_results::{Axes, DensityResults};
+use crate::density_results::{Axes, DensityResults, FigureOptions, STATS_COLUMNS};
 use crate::io::atomic::write_atomically;
 use crate::io::netcdf::{Variable, write_netcdf};
 use crate::plot::{Colormap, Curve, CurveStyle, LinePlot, Series, SeriesStyle, write_line_plot};
@@ -209,7 +208,11 @@ pub fn post_process(
             .map(|s| s.record.probability / total)
             .collect()
     };
-    let limiter: Limiter = study.gdee.limiter.parse()?;
+    let dimension = study.random.len();
+    let parameters: Vec<f64> = samples
+        .iter()
+        .flat_map(|s| s.record.parameters.iter().copied())
+        .collect();
     let parameter = &study.random[0].parameter;
     let mut summaries = Vec::new();
     let (mut gdee_s, mut figures_s) = (0.0, 0.0);
@@ -263,9 +266,14 @@ pub fn post_process(
             })
             .collect();
         if monte_carlo {
-            let mut csv = String::from(
-                "mileage_m,mean,std,p01,p05,p50,p95,p99,mass,point_mean,point_std,mass_through_edges,mass_absorbed,mass_trimmed\n",
-            );
+            let mut csv = format!("mileage_m,{STATS_COLUMNS}\n");
+            // The atom, found as for the PDEM (the value shared exactly by several samples).
+            let atom = if study.gdee.atoms {
+                let at_stations = Histories::from_row_major(t.clone(), &values, n)?;
+                atom_value(&at_stations, AtomRule::Auto)
+            } else {
+                None
+            };
             for k in 0..t.len() {
                 let v = row(k);
                 let m = v.iter().sum::<f64>() / n as f64;
@@ -276,9 +284,16 @@ pub fn post_process(
                     .iter()
                     .map(|q| weighted_quantile(&mut pairs, *q))
                     .collect();
+                let in_atom = atom.map_or(0, |a| v.iter().filter(|x| **x == a).count());
+                let (av, ap) = match atom {
+                    Some(a) if in_atom > 0 => {
+                        (a.to_string(), (in_atom as f64 / n as f64).to_string())
+                    }
+                    _ => (String::new(), String::new()),
+                };
                 let _ = writeln!(
                     csv,
-                    "{},{m},{sd},{},{},{},{},{},1,{m},{sd},0,0,0",
+                    "{},{m},{sd},{},{},{},{},{},1,{av},{ap},{m},{sd},0,0,0",
                     t[k], qs[0], qs[1], qs[2], qs[3], qs[4]
                 );
                 mean.push(m);
@@ -302,41 +317,34 @@ pub fn post_process(
                 }
             }
             let histories = Histories::from_row_major(mileage.clone(), &all, n)?;
-            let stations = station_rows.clone();
-            let cfl = GdeeSettings::default().cfl;
-            let grid = match study.gdee.cells {
-                None => default_grid(&histories, &stations, cfl)?.0,
-                Some(c) => {
-                    let (lo, hi) = default_range(&histories);
-                    Grid::new(lo, hi, c)?
-                }
-            };
-            let settings = GdeeSettings {
-                limiter,
-                ..GdeeSettings::default()
-            };
-            let evolution = if study.gdee.method == "kernel" {
-                kernel_density(
-                    &histories,
-                    &probability,
-                    &grid,
-                    &stations,
-                    Bandwidth::Silverman,
-                )
-            } else {
-                solve_gdee(&histories, &probability, &grid, &stations, &settings)
-            }
+            let field = evolve(
+                study.gdee.method,
+                &study.gdee,
+                &histories,
+                &probability,
+                &parameters,
+                dimension,
+                &station_rows,
+            )
             .with_context(|| format!("response {}", resp.name))?;
-            let results = DensityResults::new(evolution, &histories, &probability);
+            let results = DensityResults::from_field(field, &histories, &probability);
             gdee_s += started.elapsed().as_secs_f64();
-            let e = &results.evolution;
-            worst_mass = Some(
-                e.mass
-                    .iter()
-                    .map(|m| (m.total() - 1.0).abs())
-                    .fold(0.0, f64::max),
-            );
-            grid_info = Some((grid.cells(), grid.dx(), grid.lo(), grid.hi()));
+            worst_mass = Some(results.worst_mass_error(1.0));
+            grid_info = Some(match results.field.common_grid() {
+                Some(g) => (g.cells(), g.dx(), g.lo(), g.hi()),
+                None => {
+                    // Per-station grids: the finest cell and the extent over all stations.
+                    let d = &results.field.densities;
+                    (
+                        d.iter().map(|s| s.grid.cells()).max().unwrap_or(0),
+                        d.iter().map(|s| s.grid.dx()).fold(f64::INFINITY, f64::min),
+                        d.iter().map(|s| s.grid.lo()).fold(f64::INFINITY, f64::min),
+                        d.iter()
+                            .map(|s| s.grid.hi())
+                            .fold(f64::NEG_INFINITY, f64::max),
+                    )
+                }
+            });
             results.write_netcdf(
                 &out.join(format!("pdf_{}.nc", resp.name)),
                 &axes,
@@ -357,16 +365,25 @@ pub fn post_process(
                     label: label.clone(),
                     t: &t,
                     y,
-                    style: CurveStyle::Dashed,
+                    style: CurveStyle::ThinDashed,
                 })
                 .collect();
-            results.write_figure(
+            results.write_figure_with(
                 &out.join(format!("pdf_{}.png", resp.name)),
                 &out.join(format!("pdf_{}.svg", resp.name)),
                 &axes,
-                &format!("PDF of {} ({} points)", resp.name, n),
+                &format!(
+                    "PDF of {} ({} points, {})",
+                    resp.name,
+                    n,
+                    method_name(study.gdee.method)
+                ),
                 Colormap::default(),
                 curves,
+                &FigureOptions {
+                    envelope_window: (study.gdee.envelope_window_m > 0.0)
+                        .then_some(study.gdee.envelope_window_m),
+                },
             )?;
             figures_s += fig.elapsed().as_secs_f64();
             for s in &results.stats {
@@ -736,77 +753,198 @@ pub fn post_process(
     })
 }
 
-/// Writes `comparison_<response>.csv` and a figure of the mean and std of this (Monte Carlo) study
-/// against a PDEM study's `stats_<response>.csv` in `pdem_dir`.
+/// One row of the verification table: how a PDEM method agrees with Monte Carlo on a response.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Verification {
+    /// Response.
+    pub response: String,
+    /// Method (as the study file spells it).
+    pub method: String,
+    /// Stations where the Monte Carlo std is above its noise (and so checked).
+    pub stations_checked: usize,
+    /// Worst |std_PDEM / std_MC − 1| and where (m).
+    pub worst_std_error: (f64, f64),
+    /// Worst Kolmogorov–Smirnov distance between the PDEM CDF and the MC empirical CDF, and where.
+    pub worst_ks: (f64, f64),
+    /// Worst |mean_PDEM − mean_MC| / std_MC and where.
+    pub worst_mean_error: (f64, f64),
+}
+
+/// A Monte Carlo std counts as above its noise where it exceeds this fraction of the largest
+/// |mean| of the response along the run: 6 N of a 60 kN wheel load, 0.2 µm of a 2 mm lateral
+/// displacement. Below it the spread is far under what the model resolves (on plain track before
+/// the turnout the samples differ by round-off and by 1e-4 of the load at most), and a relative
+/// std error means nothing.
+pub const MC_STD_NOISE: f64 = 1e-4;
+
+/// Compares this (Monte Carlo) study with the PDEM study in `pdem_dir`, station by station: the
+/// PDEM samples are read back and their density evolved by every method; `comparison_<r>.csv`
+/// holds the mean, std and KS distance of each method beside the Monte Carlo ones, and
+/// `verification.csv` the worst station per response and method. Returns the table.
 pub fn compare_with_pdem(
     out: &Path,
     pdem_dir: &Path,
+    study: &StudyFile,
     responses: &[Response],
-) -> Result<Vec<(String, f64, f64)>> {
-    let read = |path: &Path| -> Result<Vec<(f64, f64, f64)>> {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("{}: cannot read", path.display()))?;
-        Ok(text
-            .lines()
-            .skip(1)
-            .filter_map(|l| {
-                let v: Vec<f64> = l
-                    .split(',')
-                    .take(3)
-                    .filter_map(|x| x.parse().ok())
-                    .collect();
-                (v.len() == 3).then(|| (v[0], v[1], v[2]))
-            })
-            .collect())
-    };
-    let mut out_rows = Vec::new();
-    for resp in responses {
-        let name = format!("stats_{}.csv", resp.name);
-        let (pdem, mc) = (read(&pdem_dir.join(&name))?, read(&out.join(&name))?);
-        if pdem.len() != mc.len() {
-            bail!(
-                "{}: {} stations, the Monte Carlo study has {}",
-                pdem_dir.join(&name).display(),
-                pdem.len(),
-                mc.len()
-            );
+    mc: &[Sample],
+) -> Result<Vec<Verification>> {
+    let dir = super::sample_store::samples_dir(pdem_dir);
+    let mut pdem: Vec<Sample> = Vec::new();
+    for i in super::sample_store::finished(&dir) {
+        if i < super::run_study::EXTRA_BASE {
+            pdem.push(super::sample_store::read_sample(&dir, i)?);
         }
-        let mut csv = String::from("mileage_m,mean_pdem,mean_mc,std_pdem,std_mc\n");
-        let (mut dmean, mut dstd) = (0.0f64, 0.0f64);
-        let scale_m = mc.iter().map(|r| r.1.abs()).fold(0.0, f64::max).max(1e-300);
-        let scale_s = mc.iter().map(|r| r.2.abs()).fold(0.0, f64::max).max(1e-300);
-        for (p, m) in pdem.iter().zip(&mc) {
-            let _ = writeln!(csv, "{},{},{},{},{}", p.0, p.1, m.1, p.2, m.2);
-            dmean = dmean.max((p.1 - m.1).abs() / scale_m);
-            dstd = dstd.max((p.2 - m.2).abs() / scale_s);
+    }
+    pdem.sort_by_key(|s| s.record.index);
+    let (Some(first), Some(mc_first)) = (pdem.first(), mc.first()) else {
+        bail!(
+            "{}: no finished PDEM sample to compare with",
+            pdem_dir.display()
+        );
+    };
+    let rows = first.record.rows;
+    if mc_first.record.rows != rows
+        || mc_first.record.first_mileage_m != first.record.first_mileage_m
+    {
+        bail!(
+            "{}: the PDEM study has {} rows from {} m, this one {} rows from {} m: not the same run",
+            pdem_dir.display(),
+            rows,
+            first.record.first_mileage_m,
+            mc_first.record.rows,
+            mc_first.record.first_mileage_m
+        );
+    }
+    let pitch = first.record.pitch_m;
+    let mileage: Vec<f64> = (0..rows)
+        .map(|k| first.record.first_mileage_m + k as f64 * pitch)
+        .collect();
+    let every = ((study.gdee.station_pitch_m / pitch).round() as usize).max(1);
+    let stations: Vec<usize> = (0..rows).step_by(every).collect();
+    let n = pdem.len();
+    let total: f64 = pdem.iter().map(|s| s.record.probability).sum();
+    let probability: Vec<f64> = pdem.iter().map(|s| s.record.probability / total).collect();
+    let dimension = study.random.len();
+    let parameters: Vec<f64> = pdem
+        .iter()
+        .flat_map(|s| s.record.parameters.iter().copied())
+        .collect();
+    let mut table = Vec::new();
+    for (r, resp) in responses.iter().enumerate() {
+        let mut all = Vec::with_capacity(rows * n);
+        for k in 0..rows {
+            for s in &pdem {
+                all.push(s.response(r)[k]);
+            }
+        }
+        let histories = Histories::from_row_major(mileage.clone(), &all, n)?;
+        // Monte Carlo per station: sorted values, mean and std.
+        let mc_rows: Vec<Vec<f64>> = stations
+            .iter()
+            .map(|&k| {
+                let mut v: Vec<f64> = mc.iter().map(|s| s.response(r)[k]).collect();
+                v.sort_by(f64::total_cmp);
+                v
+            })
+            .collect();
+        let mc_moments: Vec<(f64, f64)> = mc_rows
+            .iter()
+            .map(|v| stochrail_pdem::monte_carlo::sample_moments(v))
+            .collect();
+        let scale = mc_moments.iter().map(|m| m.0.abs()).fold(0.0, f64::max);
+        let checked = |s: usize| mc_moments[s].1 > MC_STD_NOISE * scale.max(f64::MIN_POSITIVE);
+        let mut header = String::from("mileage_m,mean_mc,std_mc");
+        let mut columns: Vec<Vec<f64>> = Vec::new();
+        for method in ALL_METHODS {
+            let field = evolve(
+                method,
+                &study.gdee,
+                &histories,
+                &probability,
+                &parameters,
+                dimension,
+                &stations,
+            )
+            .with_context(|| format!("response {}", resp.name))?;
+            let name = method_name(method);
+            let _ = write!(header, ",mean_{name},std_{name},ks_{name}");
+            let (mut mean, mut std, mut ks) = (Vec::new(), Vec::new(), Vec::new());
+            let mut v = Verification {
+                response: resp.name.clone(),
+                method: name.to_string(),
+                stations_checked: 0,
+                worst_std_error: (0.0, f64::NAN),
+                worst_ks: (0.0, f64::NAN),
+                worst_mean_error: (0.0, f64::NAN),
+            };
+            for (s, d) in field.densities.iter().enumerate() {
+                let st = d.statistics(&[]);
+                let distance = d.cdf().ks_distance(&mc_rows[s]);
+                mean.push(st.mean);
+                std.push(st.std);
+                ks.push(distance);
+                if checked(s) {
+                    let (mm, ms) = mc_moments[s];
+                    let at = mileage[stations[s]];
+                    v.stations_checked += 1;
+                    let e = (st.std / ms - 1.0).abs();
+                    if e.is_nan() || e > v.worst_std_error.0 {
+                        v.worst_std_error = (e, at);
+                    }
+                    if distance.is_nan() || distance > v.worst_ks.0 {
+                        v.worst_ks = (distance, at);
+                    }
+                    let e = (st.mean - mm).abs() / ms;
+                    if e.is_nan() || e > v.worst_mean_error.0 {
+                        v.worst_mean_error = (e, at);
+                    }
+                }
+            }
+            columns.extend([mean, std, ks]);
+            table.push(v);
+        }
+        let mut csv = header + "\n";
+        for (s, &k) in stations.iter().enumerate() {
+            let _ = write!(
+                csv,
+                "{},{},{}",
+                mileage[k], mc_moments[s].0, mc_moments[s].1
+            );
+            for c in &columns {
+                let _ = write!(csv, ",{}", c[s]);
+            }
+            csv.push('\n');
         }
         write_atomically(
             &out.join(format!("comparison_{}.csv", resp.name)),
             csv.as_bytes(),
         )?;
-        let t: Vec<f64> = pdem.iter().map(|r| r.0).collect();
-        let cols: Vec<Vec<f64>> = vec![
-            pdem.iter().map(|r| r.1).collect(),
-            mc.iter().map(|r| r.1).collect(),
-            pdem.iter().map(|r| r.2).collect(),
-            mc.iter().map(|r| r.2).collect(),
-        ];
-        for (label, a, b) in [("mean", &cols[0], &cols[1]), ("std", &cols[2], &cols[3])] {
+        let t: Vec<f64> = stations.iter().map(|&k| mileage[k]).collect();
+        let mc_mean: Vec<f64> = mc_moments.iter().map(|m| m.0).collect();
+        let mc_std: Vec<f64> = mc_moments.iter().map(|m| m.1).collect();
+        let default = ALL_METHODS
+            .iter()
+            .position(|m| *m == study.gdee.method)
+            .unwrap_or(0);
+        for (label, pdem_curve, mc_curve) in [
+            ("mean", &columns[3 * default], &mc_mean),
+            ("std", &columns[3 * default + 1], &mc_std),
+        ] {
             let mut plot = LinePlot::new(
                 &format!("{}: {label}, PDEM vs Monte Carlo", resp.name),
                 "mileage from the switch toe (m)",
                 &format!("{label} of {} ({})", resp.name, resp.unit),
             );
             plot.series.push(Series {
-                label: "PDEM".into(),
+                label: format!("PDEM ({}, {n} points)", method_name(study.gdee.method)),
                 x: &t,
-                y: a,
+                y: pdem_curve,
                 style: SeriesStyle::Line,
             });
             plot.series.push(Series {
-                label: "Monte Carlo".into(),
+                label: format!("Monte Carlo ({} samples)", mc.len()),
                 x: &t,
-                y: b,
+                y: mc_curve,
                 style: SeriesStyle::Dashed,
             });
             write_line_plot(
@@ -815,7 +953,25 @@ pub fn compare_with_pdem(
                 Some(&out.join(format!("comparison_{label}_{}.svg", resp.name))),
             )?;
         }
-        out_rows.push((resp.name.clone(), dmean, dstd));
     }
-    Ok(out_rows)
+    let mut csv = String::from(
+        "response,method,stations_checked,worst_std_error,worst_std_error_at_m,worst_ks,worst_ks_at_m,worst_mean_error_in_std,worst_mean_error_at_m\n",
+    );
+    for v in &table {
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{},{},{},{},{}",
+            v.response,
+            v.method,
+            v.stations_checked,
+            v.worst_std_error.0,
+            v.worst_std_error.1,
+            v.worst_ks.0,
+            v.worst_ks.1,
+            v.worst_mean_error.0,
+            v.worst_mean_error.1
+        );
+    }
+    write_atomically(&out.join("verification.csv"), csv.as_bytes())?;
+    Ok(table)
 }

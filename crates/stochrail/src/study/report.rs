@@ -8,7 +8,7 @@ use std::path::Path;
 use anyhow::Result;
 use base64::Engine as _;
 
-use super::post_process::PostResults;
+use super::post_process::{PostResults, Verification};
 use super::study_file::StudyFile;
 use crate::io::atomic::write_atomically;
 
@@ -44,7 +44,7 @@ pub fn write_report(
     results: &PostResults,
     samples: usize,
     manifest: &serde_json::Value,
-    comparison: &[(String, f64, f64)],
+    comparison: &[Verification],
     baseline: &[(String, f64, Option<f64>)],
 ) -> Result<()> {
     let mut h = String::new();
@@ -153,13 +153,19 @@ pub fn write_report(
             r.point_set_probability
         );
     }
-    for (name, dm, ds) in comparison {
+    for v in comparison {
         let _ = writeln!(
             h,
-            "<li>PDEM vs Monte Carlo, <b>{}</b>: largest difference of the mean {:.2} % and of the std {:.2} % of the Monte Carlo maximum.</li>",
-            escape(name),
-            dm * 100.0,
-            ds * 100.0
+            "<li>PDEM ({}) vs Monte Carlo, <b>{}</b>, station by station over {} stations: worst std error {:.1} % (at {:.2} m), worst Kolmogorov–Smirnov distance {:.3} (at {:.2} m), worst mean error {:.2} std (at {:.2} m).</li>",
+            escape(&v.method),
+            escape(&v.response),
+            v.stations_checked,
+            v.worst_std_error.0 * 100.0,
+            v.worst_std_error.1,
+            v.worst_ks.0,
+            v.worst_ks.1,
+            v.worst_mean_error.0,
+            v.worst_mean_error.1
         );
     }
     h.push_str("</ul>\n<h2>Summary</h2>\n<table><tr><th>response</th><th>max mean</th><th>at (m)</th><th>max std</th><th>at (m)</th><th>max spread p95−p05</th><th>at (m)</th><th>max range</th><th>at (m)</th><th>max value</th><th>raw max</th><th>grid</th></tr>\n");

@@ -208,11 +208,11 @@ impl Shared {
 pub fn study_hash(study: &StudyFile, method: SampleMethod, planned: &[PlannedSample]) -> String {
     let mut h = Sha256::new();
     // The GDEE settings only shape the post-processing: samples stay valid when they change.
-    let samples_only = StudyFile {
-        gdee: super::study_file::GdeeSection::default(),
-        ..study.clone()
-    };
-    h.update(serde_json::to_string(&samples_only).unwrap_or_default().as_bytes());
+    let mut samples_only = serde_json::to_value(study).unwrap_or_default();
+    if let Some(map) = samples_only.as_object_mut() {
+        map.remove("gdee");
+    }
+    h.update(samples_only.to_string().as_bytes());
     h.update(format!("{method:?}").as_bytes());
     for p in planned {
         for v in &p.parameters {

@@ -184,34 +184,65 @@ pub struct ResponsesSection {
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct GdeeSection {
-    /// `tvd` (the GDEE by a TVD scheme, the seed's) or `kernel` (a kernel estimate of the same
-    /// weighted points, free of the scheme's numerical diffusion).
-    #[serde(default = "tvd")]
-    pub method: String,
+    /// How the density is evolved (see [`GdeeMethod`]).
+    #[serde(default)]
+    pub method: GdeeMethod,
     /// TVD limiter.
     #[serde(default = "superbee")]
     pub limiter: String,
     /// Station pitch along the mileage (m).
     #[serde(default = "station_pitch")]
     pub station_pitch_m: f64,
-    /// Grid cells, default the grid rule.
+    /// Cells of each station's grid in the files (`characteristics`, `tvd`; default 200) or of
+    /// the one fixed grid (`tvd-fixed`, `kernel`; default the grid rule).
     #[serde(default)]
     pub cells: Option<usize>,
+    /// Atoms (a value taken with positive probability, 0 N on a rail out of contact) reported
+    /// apart from the density (`characteristics`, `tvd`); default true.
+    #[serde(default = "yes")]
+    pub atoms: bool,
+    /// Window (m) over which the figures draw p05/p95 as envelopes (default 0.6 m, a sleeper
+    /// spacing: the forces oscillate at the sleeper-passing frequency).
+    #[serde(default = "envelope_window")]
+    pub envelope_window_m: f64,
+}
+
+/// How the density of a response is evolved.
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum GdeeMethod {
+    /// Exact characteristics: each point's probability carried along its own trajectory over the
+    /// image of its probability cell (no numerical diffusion). The default: it agrees best with
+    /// Monte Carlo on the verification studies (ARCHITECTURE.md).
+    #[default]
+    Characteristics,
+    /// The seed's TVD scheme in the frame of the point cloud, on grids sized from its spread.
+    Tvd,
+    /// The seed's TVD scheme on one fixed grid over the whole run (reproduces the paper's method,
+    /// with its accumulated diffusion).
+    TvdFixed,
+    /// A kernel estimate of the weighted points (Silverman's bandwidth), on one fixed grid.
+    Kernel,
 }
 
 impl Default for GdeeSection {
     fn default() -> Self {
         Self {
-            method: tvd(),
+            method: GdeeMethod::default(),
             limiter: superbee(),
             station_pitch_m: station_pitch(),
             cells: None,
+            atoms: true,
+            envelope_window_m: envelope_window(),
         }
     }
 }
 
-fn tvd() -> String {
-    "tvd".into()
+fn yes() -> bool {
+    true
+}
+fn envelope_window() -> f64 {
+    0.6
 }
 fn superbee() -> String {
     "superbee".into()
@@ -391,10 +422,10 @@ impl StudyFile {
         if self.responses.names.is_empty() {
             return bad("responses.names: no response".into());
         }
-        if self.gdee.method != "tvd" && self.gdee.method != "kernel" {
+        let w = self.gdee.envelope_window_m;
+        if !(w.is_finite() && (0.0..=100.0).contains(&w)) {
             return bad(format!(
-                "gdee.method = \"{}\": expected \"tvd\" or \"kernel\"",
-                self.gdee.method
+                "gdee.envelope_window_m = {w}: expected metres in [0, 100]"
             ));
         }
         self.gdee

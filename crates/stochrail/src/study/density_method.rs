@@ -1,0 +1,107 @@
+//! The density of one response from the samples, by the method the study's `[gdee]` names.
+
+use anyhow::{Context, Result};
+use stochrail_pdem::{
+    AtomRule, Bandwidth, CharacteristicsSettings, DensityField, FieldMethod, GdeeSettings, Grid,
+    Histories, Limiter, PointParameters, TvdSettings, characteristics_density, default_grid,
+    default_range, kernel_density, solve_gdee, solve_gdee_comoving,
+};
+
+use super::study_file::{GdeeMethod, GdeeSection};
+use crate::density_results::OUTPUT_CELLS;
+
+/// Evolves the density of `histories` (every row at the channel pitch; the velocities of the GDEE
+/// are differences of the stored rows) and keeps it at the history rows `stations`.
+/// `parameters` are the samples' random parameters, point-major with `dimension` per point.
+pub fn evolve(
+    method: GdeeMethod,
+    gdee: &GdeeSection,
+    histories: &Histories,
+    probability: &[f64],
+    parameters: &[f64],
+    dimension: usize,
+    stations: &[usize],
+) -> Result<DensityField> {
+    let limiter: Limiter = gdee.limiter.parse()?;
+    let atom = if gdee.atoms {
+        AtomRule::Auto
+    } else {
+        AtomRule::None
+    };
+    let fixed_grid = || -> Result<Grid> {
+        Ok(match gdee.cells {
+            None => default_grid(histories, stations, GdeeSettings::default().cfl)?.0,
+            Some(c) => {
+                let (lo, hi) = default_range(histories);
+                Grid::new(lo, hi, c)?
+            }
+        })
+    };
+    let field: Result<DensityField, stochrail_pdem::PdemError> = Ok(match method {
+        GdeeMethod::Characteristics => characteristics_density(
+            histories,
+            probability,
+            PointParameters {
+                dimension,
+                values: parameters,
+            },
+            stations,
+            &CharacteristicsSettings {
+                cells: gdee.cells.unwrap_or(OUTPUT_CELLS),
+                atom,
+            },
+        )?,
+        GdeeMethod::Tvd => solve_gdee_comoving(
+            histories,
+            probability,
+            stations,
+            &TvdSettings {
+                limiter,
+                atom,
+                ..TvdSettings::default()
+            },
+        )?,
+        GdeeMethod::TvdFixed => DensityField::from_evolution(
+            solve_gdee(
+                histories,
+                probability,
+                &fixed_grid()?,
+                stations,
+                &GdeeSettings {
+                    limiter,
+                    ..GdeeSettings::default()
+                },
+            )?,
+            FieldMethod::TvdFixedGrid,
+        ),
+        GdeeMethod::Kernel => DensityField::from_evolution(
+            kernel_density(
+                histories,
+                probability,
+                &fixed_grid()?,
+                stations,
+                Bandwidth::Silverman,
+            )?,
+            FieldMethod::Kernel,
+        ),
+    });
+    field.context("the GDEE")
+}
+
+/// Every method, for the verification against Monte Carlo.
+pub const ALL_METHODS: [GdeeMethod; 4] = [
+    GdeeMethod::Characteristics,
+    GdeeMethod::Tvd,
+    GdeeMethod::TvdFixed,
+    GdeeMethod::Kernel,
+];
+
+/// The name of a method as the study file spells it.
+pub fn method_name(m: GdeeMethod) -> &'static str {
+    match m {
+        GdeeMethod::Characteristics => "characteristics",
+        GdeeMethod::Tvd => "tvd",
+        GdeeMethod::TvdFixed => "tvd-fixed",
+        GdeeMethod::Kernel => "kernel",
+    }
+}
