@@ -188,7 +188,7 @@ impl DensityResults {
             &["station", "cell"]
         };
         let mut pdf_attributes = with_units(
-            &format!("probability density of {} (continuous part)", axes.x_name),
+            &format!("probability density of {}", axes.x_name),
             pdf_units.as_deref(),
         );
         if !common {
@@ -291,7 +291,7 @@ impl DensityResults {
         let mut attrs = vec![
             ("Conventions", "CF-1.8".to_string()),
             ("source", format!("stochrail {}", env!("CARGO_PKG_VERSION"))),
-            ("method", format!("{:?}", e.method)),
+            ("density_method", format!("{:?}", e.method)),
         ];
         if let Some(g) = e.common_grid() {
             attrs.extend([

@@ -23,6 +23,8 @@ fn writes_pdf_stats_manifest_and_figures() -> std::io::Result<()> {
     let out = dir.path().join("out");
     run_ok(&[
         "gdee",
+        "--method",
+        "tvd-fixed",
         "--input",
         h.to_str().unwrap_or_default(),
         "--probabilities",
@@ -57,7 +59,7 @@ fn writes_pdf_stats_manifest_and_figures() -> std::io::Result<()> {
     assert!((last[1] / 0.159046 - 1.0).abs() < 0.01, "mean {}", last[1]);
     assert!(last[8] > 1.0 - 1e-4, "mass {}", last[8]);
     assert!(
-        (last[8] + last[11] + last[13] - 1.0).abs() < 1e-12,
+        (last[8] + last[13] + last[15] - 1.0).abs() < 1e-12,
         "mass balance {last:?}"
     );
     let png = std::fs::read(out.join("pdf.png"))?;
@@ -74,6 +76,8 @@ fn pdf_netcdf_has_coordinates_and_the_density() -> Result<(), String> {
     let out = dir.path().join("out");
     run_ok(&[
         "gdee",
+        "--method",
+        "tvd-fixed",
         "--input",
         h.to_str().unwrap_or_default(),
         "--probabilities",
@@ -141,6 +145,8 @@ fn netcdf_input_with_embedded_probabilities_is_accepted() -> Result<(), Box<dyn 
     let out = dir.path().join("out");
     run_ok(&[
         "gdee",
+        "--method",
+        "tvd-fixed",
         "--input",
         path.to_str().unwrap_or_default(),
         "--out",
@@ -160,6 +166,8 @@ fn gdee_on(hist: &str, p: &str, extra: &[&str]) -> (Option<i32>, String) {
     let out = dir.path().join("out");
     let mut args = vec![
         "gdee",
+        "--method",
+        "tvd-fixed",
         "--input",
         h.to_str().unwrap_or_default(),
         "--probabilities",
@@ -196,6 +204,8 @@ fn missing_file() {
     let out = dir.path().join("out");
     let o = stochrail(&[
         "gdee",
+        "--method",
+        "tvd-fixed",
         "--input",
         "/nonexistent/hist.csv",
         "--probabilities",
@@ -286,6 +296,8 @@ fn pdf_netcdf_reads_in_python_when_available() -> std::io::Result<()> {
     let out = dir.path().join("out");
     run_ok(&[
         "gdee",
+        "--method",
+        "tvd-fixed",
         "--input",
         h.to_str().unwrap_or_default(),
         "--probabilities",
@@ -331,6 +343,8 @@ fn results_are_bitwise_equal_for_one_and_two_threads() -> std::io::Result<()> {
             "--threads",
             threads,
             "gdee",
+            "--method",
+            "tvd-fixed",
             "--input",
             h.to_str().unwrap_or_default(),
             "--probabilities",
@@ -347,6 +361,70 @@ fn results_are_bitwise_equal_for_one_and_two_threads() -> std::io::Result<()> {
     assert!(
         files[0] == files[1],
         "pdf.nc or stats.csv differ between 1 and 2 threads"
+    );
+    Ok(())
+}
+
+/// The default method, exact characteristics, reads the points' parameters from the `theta_*`
+/// columns; a force that is exactly 0 for part of the points is reported as an atom.
+#[test]
+fn characteristics_report_the_atom_and_unit_mass() -> std::io::Result<()> {
+    let dir = tempfile::tempdir()?;
+    // Four points; the first two carry no load until t = 2.
+    let h = write(
+        dir.path(),
+        "hist.csv",
+        "t,a,b,c,d\n0,0,0,10,12\n1,0,0,11,13\n2,5,6,12,14\n",
+    );
+    let p = write(
+        dir.path(),
+        "p.csv",
+        "index,theta_1,probability\n1,0.1,0.25\n2,0.2,0.25\n3,0.3,0.25\n4,0.4,0.25\n",
+    );
+    let out = dir.path().join("out");
+    run_ok(&[
+        "gdee",
+        "--input",
+        h.to_str().unwrap_or_default(),
+        "--probabilities",
+        p.to_str().unwrap_or_default(),
+        "--out",
+        out.to_str().unwrap_or_default(),
+        "--no-plot",
+    ]);
+    let stats = std::fs::read_to_string(out.join("stats.csv"))?;
+    let rows: Vec<Vec<&str>> = stats
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 3);
+    for (k, r) in rows.iter().enumerate() {
+        let mass: f64 = r[8].parse().unwrap_or(f64::NAN);
+        assert!((mass - 1.0).abs() < 1e-12, "{stats}");
+        if k < 2 {
+            assert_eq!((r[9], r[10]), ("0", "0.5"), "{stats}");
+        } else {
+            assert_eq!((r[9], r[10]), ("", ""), "{stats}");
+        }
+    }
+    // The fixed-grid options belong to tvd-fixed.
+    let o = stochrail(&[
+        "gdee",
+        "--input",
+        h.to_str().unwrap_or_default(),
+        "--probabilities",
+        p.to_str().unwrap_or_default(),
+        "--out",
+        out.to_str().unwrap_or_default(),
+        "--cells",
+        "50",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("need --method tvd-fixed"),
+        "{}",
+        stderr(&o)
     );
     Ok(())
 }

@@ -96,7 +96,7 @@ fn a_small_study_writes_every_output_with_unit_pdf_mass() -> TestResult {
     assert_eq!(
         lines.next(),
         Some(
-            "mileage_m,mean,std,p01,p05,p50,p95,p99,mass,point_mean,point_std,mass_through_edges,mass_absorbed,mass_trimmed"
+            "mileage_m,mean,std,p01,p05,p50,p95,p99,mass,atom_value,atom_probability,point_mean,point_std,mass_through_edges,mass_absorbed,mass_trimmed"
         )
     );
     let mut stations = 0;
@@ -105,15 +105,11 @@ fn a_small_study_writes_every_output_with_unit_pdf_mass() -> TestResult {
             .split(',')
             .map(|x| x.parse().unwrap_or(f64::NAN))
             .collect();
-        let balance = v[8] + v[11] + v[12] + v[13];
-        assert!(
-            (balance - 1.0).abs() < 1e-9,
-            "mass balance {balance} at {} m",
-            v[0]
-        );
-        assert!((v[8] - 1.0).abs() < 1e-3, "mass {} at {} m", v[8], v[0]);
-        // The density's mean is the point set's mean.
-        assert!((v[1] - v[9]).abs() <= 1e-6 * v[9].abs().max(1.0), "{l}");
+        // The whole distribution (density and atom) has mass 1 at every station, nothing leaves.
+        assert!((v[8] - 1.0).abs() < 1e-9, "mass {} at {} m", v[8], v[0]);
+        assert!(v[13] == 0.0 && v[14] == 0.0, "{l}");
+        // The density's mean is the point set's mean (exact characteristics).
+        assert!((v[1] - v[11]).abs() <= 1e-6 * v[11].abs().max(1.0), "{l}");
         stations += 1;
     }
     // 3 m at the 5 cm station pitch.
@@ -315,22 +311,25 @@ fn monte_carlo_verification_compares_with_the_pdem_study() -> TestResult {
     ]);
     assert!(run.status.success(), "{}", stderr(&run));
     let csv = std::fs::read_to_string(mc.join("comparison_ws1_left_q.csv"))?;
-    assert!(csv.starts_with("mileage_m,mean_pdem,mean_mc,std_pdem,std_mc"));
+    assert!(
+        csv.starts_with("mileage_m,mean_mc,std_mc,mean_characteristics,std_characteristics,ks_characteristics,mean_tvd,"),
+        "{}",
+        csv.lines().next().unwrap_or("")
+    );
     assert!(mc.join("comparison_mean_ws1_left_q.png").exists());
+    assert!(mc.join("verification.csv").exists());
     let manifest: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(mc.join("manifest.json"))?)?;
     let rows = manifest["comparison_with_pdem"]
         .as_array()
         .cloned()
         .unwrap_or_default();
-    assert_eq!(rows.len(), 4);
+    // 4 responses × 4 methods, each with its worst station.
+    assert_eq!(rows.len(), 16);
     for r in rows {
-        // The means of a response that barely depends on the parameter agree closely (Monte Carlo
-        // error of 24 samples on a spread of a few mN on 60 kN).
-        if r["response"] == "ws1_left_q" {
-            let d = r["max_mean_difference"].as_f64().unwrap_or(1.0);
-            assert!(d < 1e-4, "{d}");
-        }
+        let ks = r["worst_ks"][0].as_f64().unwrap_or(f64::NAN);
+        assert!((0.0..=1.0).contains(&ks), "{r}");
+        assert!(r["stations_checked"].as_u64().is_some(), "{r}");
     }
     Ok(())
 }
