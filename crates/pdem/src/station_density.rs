@@ -226,6 +226,13 @@ impl DensityField {
         for (s, d) in self.densities.iter().enumerate() {
             let row = &mut out[s * cells..(s + 1) * cells];
             let g = resample(d, cells, row);
+            // Every row has `cells` cells, whatever the station's own grid.
+            let g = if g.cells() == cells {
+                g
+            } else {
+                row.iter_mut().for_each(|v| *v = 0.0);
+                support_grid(g.lo(), g.hi(), cells).unwrap_or(g)
+            };
             grids.push(g);
         }
         (grids, out)
@@ -245,7 +252,11 @@ fn resample(d: &StationDensity, cells: usize, row: &mut [f64]) -> Grid {
         }
     };
     let Some(g) = support.and_then(|(lo, hi)| support_grid(lo, hi, cells)) else {
-        return d.grid;
+        // No continuous part: an empty grid of the same size around the atom (or the old grid).
+        let c = d
+            .atom
+            .map_or(0.5 * (d.grid.lo() + d.grid.hi()), |a| a.value);
+        return support_grid(c, c, cells).unwrap_or(d.grid);
     };
     match &d.exact {
         Some(e) => deposit_pieces(&e.pieces, &g, row),
@@ -282,7 +293,7 @@ pub(crate) fn support_grid(lo: f64, hi: f64, cells: usize) -> Option<Grid> {
     let (lo, hi) = if hi > lo {
         (lo, hi)
     } else {
-        let h = 1e-6 * lo.abs().max(1e-300);
+        let h = (1e-6 * lo.abs()).max(1e-12);
         (lo - h, hi + h)
     };
     let dx = (hi - lo) / (cells as f64 - 2.0);

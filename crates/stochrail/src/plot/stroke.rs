@@ -66,15 +66,36 @@ impl Stroke {
     ) -> Result<()> {
         let style: ShapeStyle = colour.stroke_width(width);
         match self.dash {
+            // A wide polyline is drawn with mitred joins, which at a sharp reversal (a curve
+            // oscillating from one station to the next) shoot across the whole figure: wide lines
+            // are drawn segment by segment.
+            None if width > 1 => {
+                for w in path.windows(2) {
+                    if w[0] != w[1] {
+                        area.draw(&PathElement::new(vec![w[0], w[1]], style))
+                            .map_err(drawing_error)?;
+                    }
+                }
+                Ok(())
+            }
             None => area
                 .draw(&PathElement::new(path.to_vec(), style))
                 .map_err(drawing_error),
             // Dashes are cut here rather than by plotters' dashed path, which draws stray lines
             // across the figure for long polylines of short segments.
             Some((dash, gap)) => {
-                for piece in dashes(path, f64::from(dash.max(1)), f64::from(gap.max(1))) {
-                    area.draw(&PathElement::new(piece, style))
-                        .map_err(drawing_error)?;
+                for mut piece in dashes(path, f64::from(dash.max(1)), f64::from(gap.max(1))) {
+                    // plotters draws a wide line through a zero-length segment as a stroke
+                    // across the whole figure: drop repeated points, and pieces left without
+                    // length.
+                    piece.dedup();
+                    if piece.len() < 2 {
+                        continue;
+                    }
+                    for w in piece.windows(2) {
+                        area.draw(&PathElement::new(vec![w[0], w[1]], style))
+                            .map_err(drawing_error)?;
+                    }
                 }
                 Ok(())
             }
