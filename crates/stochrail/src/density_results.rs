@@ -389,6 +389,9 @@ impl DensityResults {
             },
         ];
         curves.extend(extra);
+        if options.density_only {
+            curves.clear();
+        }
         let (display, colour_limit, colour_label) = match e.common_grid() {
             Some(g) => {
                 let (_, density) = self.output_grids();
@@ -404,7 +407,8 @@ impl DensityResults {
             None => (
                 self.display_grid(&curves)?,
                 Some(1.0),
-                "probability per cell / largest at the station".to_string(),
+                "probability per cell / largest at the station (bands widened by ±0.4 % of the axis)"
+                    .to_string(),
             ),
         };
         let (grid, density) = display;
@@ -421,6 +425,7 @@ impl DensityResults {
         figure.x_label = axes.x_label();
         figure.colour_label = colour_label;
         figure.colour_limit = colour_limit;
+        figure.peak_pixels = colour_limit.is_some();
         figure.colormap = colormap;
         write_density_map(&figure, Some(png), Some(svg))
     }
@@ -486,6 +491,17 @@ impl DensityResults {
                     *v /= top;
                 }
             }
+            // A band narrower than a few pixels (a wheel force whose spread is 0.5 % of its
+            // range) would vanish under the curves: each cell shows the largest value within
+            // DILATE cells.
+            let src = row.to_vec();
+            for (j, v) in row.iter_mut().enumerate() {
+                let (a, b) = (
+                    j.saturating_sub(DILATE),
+                    (j + DILATE + 1).min(DISPLAY_CELLS),
+                );
+                *v = src[a..b].iter().copied().fold(0.0, f64::max);
+            }
         }
         Ok((grid, out))
     }
@@ -493,12 +509,17 @@ impl DensityResults {
 
 /// Cells of the display grid of a field with per-station grids.
 const DISPLAY_CELLS: usize = 700;
+/// Display cells each side over which a narrow band is widened (0.4 % of the axis each side).
+const DILATE: usize = 3;
 
 /// Options of [`DensityResults::write_figure_with`].
 #[derive(Debug, Clone, Default)]
 pub struct FigureOptions {
     /// Draw p05/p95 as their envelopes over this window (units of the evolution coordinate).
     pub envelope_window: Option<f64>,
+    /// Draw the density alone, without the mean and quantile curves (a narrow band would vanish
+    /// under them; the study draws them in a figure of their own).
+    pub density_only: bool,
 }
 
 /// The running extreme (`pick` = min or max) of `y` over a centred window of width `w` in `t`.

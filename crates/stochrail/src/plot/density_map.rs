@@ -108,6 +108,9 @@ pub struct DensityMapFigure<'a> {
     /// Upper limit of the colour scale; `None` takes the 99.5th percentile of the positive values
     /// (and says so on the colour bar).
     pub colour_limit: Option<f64>,
+    /// Each pixel shows the largest value under it rather than the mean (for maps normalised per
+    /// station).
+    pub peak_pixels: bool,
     /// Width of the PNG and of the SVG canvas, pixels.
     pub width: u32,
     /// Height of the PNG and of the SVG canvas, pixels.
@@ -127,6 +130,7 @@ impl<'a> DensityMapFigure<'a> {
             colour_label: "probability density".to_owned(),
             colormap: Colormap::Jet,
             colour_limit: None,
+            peak_pixels: false,
             width: DEFAULT_WIDTH,
             height: DEFAULT_HEIGHT,
         }
@@ -282,7 +286,7 @@ impl Prepared<'_, '_> {
                 (c, r, (c, r))
             }
         };
-        let raster = Raster::resample(map, cols, rows);
+        let raster = Raster::resample_with(map, cols, rows, fig.peak_pixels);
         let rgb = raster.to_rgb(limit, fig.colormap, out.0, out.1);
         let image = BitMapElement::with_owned_buffer(
             (xr.start, yr.start),

@@ -43,27 +43,46 @@ impl Raster {
     /// Resamples a validated `map` to `cols × rows` pixels (each at least 1)
     /// over the horizontal extent [`DensityMap::t_range`] and the response
     /// interval `[x_lo, x_hi]`.
+    #[cfg(test)]
     pub fn resample(map: &DensityMap, cols: usize, rows: usize) -> Self {
+        Self::resample_with(map, cols, rows, false)
+    }
+
+    /// As [`Raster::resample`], or with `peak` each pixel taking the largest value of the stations
+    /// and cells under it instead of their mean (for maps normalised per station, where a mean
+    /// over stations whose narrow bands sit at different heights would dim every band).
+    pub fn resample_with(map: &DensityMap, cols: usize, rows: usize, peak: bool) -> Self {
         let (cols, rows) = (cols.max(1), rows.max(1));
         let columns = station_ranges(map.t, map.t_range(), cols);
         let row_cells = cell_ranges(map.cells, rows);
         let mut values = vec![0.0; cols * rows];
-        let mut column = vec![0.0; map.cells];
+        let mut column: Vec<f64> = vec![0.0; map.cells];
         let mut previous: Option<&Range<usize>> = None;
         for (stations, out) in columns.iter().zip(values.chunks_exact_mut(rows)) {
             if previous != Some(stations) {
                 column.fill(0.0);
                 for s in stations.clone() {
                     for (acc, &p) in column.iter_mut().zip(map.station(s)) {
-                        *acc += clip(p);
+                        if peak {
+                            *acc = f64::max(*acc, clip(p));
+                        } else {
+                            *acc += clip(p);
+                        }
                     }
                 }
-                let scale = 1.0 / stations.len() as f64;
-                column.iter_mut().for_each(|v| *v *= scale);
+                if !peak {
+                    let scale = 1.0 / stations.len() as f64;
+                    column.iter_mut().for_each(|v| *v *= scale);
+                }
                 previous = Some(stations);
             }
             for (cells, v) in row_cells.iter().zip(out.iter_mut()) {
-                *v = column[cells.clone()].iter().sum::<f64>() / cells.len() as f64;
+                let c = &column[cells.clone()];
+                *v = if peak {
+                    c.iter().copied().fold(0.0, f64::max)
+                } else {
+                    c.iter().sum::<f64>() / cells.len() as f64
+                };
             }
         }
         Self { cols, rows, values }

@@ -12,6 +12,7 @@ pub mod density_method;
 pub mod post_process;
 pub mod report;
 pub mod responses;
+pub mod run_figures;
 pub mod run_study;
 pub mod sample_store;
 pub mod study_file;

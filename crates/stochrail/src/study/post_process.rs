@@ -14,12 +14,15 @@ use stochrail_pdem::{AtomRule, Histories};
 
 use super::density_method::{ALL_METHODS, evolve, method_name};
 use super::responses::Response;
+use super::run_figures::{write_runs_figure, write_transition_figures};
 use super::sample_store::Sample;
 use super::study_file::StudyFile;
-use crate::density_results::{Axes, DensityResults, FigureOptions, STATS_COLUMNS};
+use crate::density_results::{
+    Axes, DensityResults, FigureOptions, STATS_COLUMNS, running_envelope,
+};
 use crate::io::atomic::write_atomically;
 use crate::io::netcdf::{Variable, write_netcdf};
-use crate::plot::{Colormap, Curve, CurveStyle, LinePlot, Series, SeriesStyle, write_line_plot};
+use crate::plot::{Colormap, LinePlot, Series, SeriesStyle, write_line_plot};
 
 /// What the post-processing found, per response.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -99,6 +102,8 @@ pub struct PostResults {
     pub gdee_s: f64,
     /// Seconds spent on figures.
     pub figures_s: f64,
+    /// Stems of the transition zoom figures.
+    pub transition_figures: Vec<String>,
 }
 
 fn argmax(t: &[f64], v: &[f64]) -> (f64, f64) {
@@ -359,15 +364,6 @@ pub fn post_process(
             )?;
             results.write_stats_csv(&out.join(format!("stats_{}.csv", resp.name)), "mileage_m")?;
             let fig = std::time::Instant::now();
-            let curves: Vec<Curve> = extra_curves
-                .iter()
-                .map(|(label, y)| Curve {
-                    label: label.clone(),
-                    t: &t,
-                    y,
-                    style: CurveStyle::ThinDashed,
-                })
-                .collect();
             results.write_figure_with(
                 &out.join(format!("pdf_{}.png", resp.name)),
                 &out.join(format!("pdf_{}.svg", resp.name)),
@@ -379,19 +375,33 @@ pub fn post_process(
                     method_name(study.gdee.method)
                 ),
                 Colormap::default(),
-                curves,
+                Vec::new(),
                 &FigureOptions {
                     envelope_window: (study.gdee.envelope_window_m > 0.0)
                         .then_some(study.gdee.envelope_window_m),
+                    density_only: true,
                 },
             )?;
-            figures_s += fig.elapsed().as_secs_f64();
             for s in &results.stats {
                 mean.push(s.mean);
                 std.push(s.std);
                 p05.push(s.quantiles[1]);
                 p95.push(s.quantiles[3]);
             }
+            {
+                let w = study.gdee.envelope_window_m;
+                let (lo, hi, label) = if w > 0.0 {
+                    (
+                        running_envelope(&t, &p05, w, f64::min),
+                        running_envelope(&t, &p95, w, f64::max),
+                        format!("PDEM p05, p95 (envelopes over {w} m)"),
+                    )
+                } else {
+                    (p05.clone(), p95.clone(), "PDEM p05, p95".to_string())
+                };
+                write_runs_figure(out, resp, &t, (&mean, &lo, &hi), &label, &extra_curves)?;
+            }
+            figures_s += fig.elapsed().as_secs_f64();
         }
         // Spread and range along the mileage.
         let spread: Vec<f64> = p95.iter().zip(&p05).map(|(a, b)| a - b).collect();
@@ -601,6 +611,25 @@ pub fn post_process(
         )?;
     }
 
+    // Zoom on the forces of both rails at each wheel-load transition (PDEM studies).
+    let transition_figures = if monte_carlo {
+        Vec::new()
+    } else {
+        let fig = std::time::Instant::now();
+        let written = write_transition_figures(
+            out,
+            study,
+            responses,
+            samples,
+            extras,
+            &probability,
+            &parameters,
+            &mileage,
+        )?;
+        figures_s += fig.elapsed().as_secs_f64();
+        written
+    };
+
     // Wheel-load transitions against the first parameter.
     let mut transitions = Vec::new();
     let mut tcsv =
@@ -750,6 +779,7 @@ pub fn post_process(
         monte_carlo,
         gdee_s,
         figures_s,
+        transition_figures,
     })
 }
 

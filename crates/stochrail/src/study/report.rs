@@ -208,13 +208,28 @@ pub fn write_report(
         h.push_str("</table>\n");
     }
     h.push_str("<h2>Figures</h2>\n");
+    for stem in &results.transition_figures {
+        h.push_str(&image(
+            out,
+            &format!("{stem}.png"),
+            "Vertical wheel forces of wheelset 1 on both rails over the wheel-load transition: PDEM mean and the extra runs",
+        ));
+    }
     for r in &results.responses {
         if !results.monte_carlo {
             h.push_str(&image(
                 out,
                 &format!("pdf_{}.png", r.name),
                 &format!(
-                    "PDF of {} along the mileage, mean and p05/p95, extra runs dashed",
+                    "PDF of {} along the mileage (colour: probability per cell relative to the largest at the station; an atom, e.g. 0 N on a rail out of contact, counts as the probability of its cell)",
+                    r.name
+                ),
+            ));
+            h.push_str(&image(
+                out,
+                &format!("runs_{}.png", r.name),
+                &format!(
+                    "{}: PDEM mean, p05/p95 envelopes and the extra runs",
                     r.name
                 ),
             ));

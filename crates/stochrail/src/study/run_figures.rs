@@ -1,0 +1,202 @@
+//! Line figures beside the density maps: the extra deterministic runs against the PDEM mean and
+//! band along the run (the seed's Fig. 5b), and per wheel-load transition a zoom on the vertical
+//! forces of both rails (the seed's Fig. 7).
+
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use stochrail_pdem::Histories;
+
+use super::density_method::evolve;
+use super::responses::Response;
+use super::sample_store::Sample;
+use super::study_file::StudyFile;
+use crate::plot::{LinePlot, Series, SeriesStyle, write_line_plot};
+
+/// `runs_<r>.png/svg`: the PDEM mean and p05/p95 (envelopes, as on the map) with the extra runs.
+pub fn write_runs_figure(
+    out: &Path,
+    resp: &Response,
+    t: &[f64],
+    band: (&[f64], &[f64], &[f64]),
+    band_label: &str,
+    extras: &[(String, Vec<f64>)],
+) -> Result<()> {
+    let (mean, p05, p95) = band;
+    let mut plot = LinePlot::new(
+        &format!("{}: PDEM mean and band, extra runs", resp.name),
+        "mileage from the switch toe (m)",
+        &format!("{} ({})", resp.name, resp.unit),
+    );
+    plot.series.push(Series {
+        label: "PDEM mean".into(),
+        x: t,
+        y: mean,
+        style: SeriesStyle::Line,
+    });
+    plot.series.push(Series {
+        label: band_label.to_string(),
+        x: t,
+        y: p05,
+        style: SeriesStyle::Dashed,
+    });
+    plot.series.push(Series {
+        label: String::new(),
+        x: t,
+        y: p95,
+        style: SeriesStyle::Dashed,
+    });
+    for (label, y) in extras {
+        plot.series.push(Series {
+            label: label.clone(),
+            x: t,
+            y,
+            style: SeriesStyle::Line,
+        });
+    }
+    write_line_plot(
+        &plot,
+        Some(&out.join(format!("runs_{}.png", resp.name))),
+        Some(&out.join(format!("runs_{}.svg", resp.name))),
+    )
+}
+
+/// The response that holds the vertical force of wheelset 1 on `rail`, if the study has one.
+fn force_response(responses: &[Response], rail: &str) -> Option<usize> {
+    let direct = format!("ws1_q_{rail}");
+    responses.iter().position(|r| r.name == direct).or_else(|| {
+        matches!(
+            rail,
+            "straight_switch" | "straight_closure" | "straight_wing"
+        )
+        .then(|| responses.iter().position(|r| r.name == "ws1_q_switch_wing"))
+        .flatten()
+    })
+}
+
+/// `transition_<from>_<to>.png/svg` for every wheel-load transition of wheelset 1: the vertical
+/// force on the rail giving up the load and on the rail taking it, over the transition's extent
+/// (every sample's start to end, 0.3 m added each side), for the extra runs and the PDEM mean
+/// evolved through every row of the window. Returns the files' stems.
+#[allow(clippy::too_many_arguments)]
+pub fn write_transition_figures(
+    out: &Path,
+    study: &StudyFile,
+    responses: &[Response],
+    samples: &[Sample],
+    extras: &[Sample],
+    probability: &[f64],
+    parameters: &[f64],
+    mileage: &[f64],
+) -> Result<Vec<String>> {
+    let mut keys: Vec<(String, String)> = Vec::new();
+    for s in samples {
+        for tr in s.record.transitions.iter().filter(|t| t.wheelset == 1) {
+            let key = (tr.from.clone(), tr.to.clone());
+            if !keys.contains(&key) {
+                keys.push(key);
+            }
+        }
+    }
+    let parameter = study
+        .random
+        .first()
+        .map_or(String::new(), |p| p.parameter.clone());
+    let n = samples.len();
+    let mut written = Vec::new();
+    for (from, to) in keys {
+        let (Some(rf), Some(rt)) = (
+            force_response(responses, &from),
+            force_response(responses, &to),
+        ) else {
+            continue;
+        };
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for s in samples.iter().chain(extras) {
+            for tr in s
+                .record
+                .transitions
+                .iter()
+                .filter(|t| t.wheelset == 1 && t.from == from && t.to == to)
+            {
+                for v in [tr.start_m, tr.end_m, tr.crossover_m].into_iter().flatten() {
+                    lo = lo.min(v);
+                    hi = hi.max(v);
+                }
+            }
+        }
+        if !(lo.is_finite() && hi.is_finite()) {
+            continue;
+        }
+        let (lo, hi) = (lo - 0.3, hi + 0.3);
+        let rows: Vec<usize> = (0..mileage.len())
+            .filter(|&k| mileage[k] >= lo && mileage[k] <= hi)
+            .collect();
+        if rows.len() < 2 {
+            continue;
+        }
+        let t: Vec<f64> = rows.iter().map(|&k| mileage[k]).collect();
+        let mut curves: Vec<(String, Vec<f64>, SeriesStyle)> = Vec::new();
+        for (r, rail) in [(rf, &from), (rt, &to)] {
+            let mut all = Vec::with_capacity(mileage.len() * n);
+            for k in 0..mileage.len() {
+                for s in samples {
+                    all.push(s.response(r)[k]);
+                }
+            }
+            let histories = Histories::from_row_major(mileage.to_vec(), &all, n)?;
+            let field = evolve(
+                study.gdee.method,
+                &study.gdee,
+                &histories,
+                probability,
+                parameters,
+                study.random.len(),
+                &rows,
+            )
+            .with_context(|| format!("transition {from} → {to}"))?;
+            let mean: Vec<f64> = field
+                .densities
+                .iter()
+                .map(|d| d.statistics(&[]).mean)
+                .collect();
+            let rail = rail.replace('_', " ");
+            curves.push((format!("{rail}: PDEM mean"), mean, SeriesStyle::Line));
+            for e in extras.iter().filter(|e| e.record.rows == mileage.len()) {
+                curves.push((
+                    format!(
+                        "{rail}: {parameter} = {}",
+                        e.record.parameters.first().copied().unwrap_or(f64::NAN)
+                    ),
+                    rows.iter().map(|&k| e.response(r)[k]).collect(),
+                    SeriesStyle::Dashed,
+                ));
+            }
+        }
+        let mut plot = LinePlot::new(
+            &format!(
+                "Wheel-load transition {} → {} (wheelset 1)",
+                from.replace('_', " "),
+                to.replace('_', " ")
+            ),
+            "mileage from the switch toe (m)",
+            "vertical wheel force (N)",
+        );
+        for (label, y, style) in &curves {
+            plot.series.push(Series {
+                label: label.clone(),
+                x: &t,
+                y,
+                style: *style,
+            });
+        }
+        let stem = format!("transition_{from}_{to}");
+        write_line_plot(
+            &plot,
+            Some(&out.join(format!("{stem}.png"))),
+            Some(&out.join(format!("{stem}.svg"))),
+        )?;
+        written.push(stem);
+    }
+    Ok(written)
+}
