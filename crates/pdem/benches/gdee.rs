@@ -145,3 +145,58 @@ fn exponential_decay_100_points(bencher: Bencher) {
         })
     });
 }
+
+/// The study's default method on one response of the seed study's size: 100 points × 15 001 rows
+/// (150 m at 1 cm) of the synthetic wheel force, 3001 stations (5 cm). The seed study evolves 8
+/// such responses.
+#[divan::bench(sample_count = 10, sample_size = 1)]
+fn seed_response_characteristics(bencher: Bencher) {
+    let (h, stations, p, theta) = seed_response_case();
+    let (h, stations, p, theta) = (h, stations.as_slice(), p.as_slice(), theta.as_slice());
+    bencher.bench(|| {
+        one_core(|| {
+            stochrail_pdem::characteristics_density(
+                h,
+                p,
+                stochrail_pdem::PointParameters {
+                    dimension: 1,
+                    values: theta,
+                },
+                stations,
+                &stochrail_pdem::CharacteristicsSettings::default(),
+            )
+            .expect("solves")
+        })
+    });
+}
+
+/// The co-moving TVD on the same response.
+#[divan::bench(sample_count = 10, sample_size = 1)]
+fn seed_response_tvd_in_the_cloud_frame(bencher: Bencher) {
+    let (h, stations, p, _) = seed_response_case();
+    let (stations, p) = (stations.as_slice(), p.as_slice());
+    bencher.bench(|| {
+        one_core(|| {
+            stochrail_pdem::solve_gdee_comoving(
+                h,
+                p,
+                stations,
+                &stochrail_pdem::TvdSettings::default(),
+            )
+            .expect("solves")
+        })
+    });
+}
+
+type SeedCase = (Histories, Vec<usize>, Vec<f64>, Vec<f64>);
+
+fn seed_response_case() -> &'static SeedCase {
+    static CASE: OnceLock<SeedCase> = OnceLock::new();
+    let case = CASE.get_or_init(|| {
+        let h = wheel_force_like(100, 15_001).expect("valid synthetic histories");
+        let stations: Vec<usize> = (0..h.rows()).step_by(5).collect();
+        let theta = (0..100).map(|q| q as f64 / 99.0).collect();
+        (h, stations, vec![0.01; 100], theta)
+    });
+    case
+}
