@@ -453,3 +453,54 @@ fn extreme_ranges_render_or_fail_cleanly() -> Result<()> {
     fs::remove_dir_all(&dir)?;
     Ok(())
 }
+
+/// Regression: wide lines through a curve that reverses at every point (a wheel force oscillating
+/// from one station to the next) were drawn with mitred joins that shot across the whole figure,
+/// outside the axes and over the legend. Every pixel of the outer margins must stay white.
+#[test]
+fn oscillating_curves_stay_inside_the_axes() -> Result<()> {
+    let dir = scratch("oscillating")?;
+    let t: Vec<f64> = (0..3001).map(|i| f64::from(i) * 0.05).collect();
+    let y: Vec<f64> = (0..3001)
+        .map(|i| 60_000.0 + if i % 2 == 0 { 3_000.0 } else { -3_000.0 } + f64::from(i))
+        .collect();
+    let y2: Vec<f64> = y.iter().map(|v| v - 10_000.0).collect();
+    let (cells, lo, hi) = (50, 40_000.0, 70_000.0);
+    let density = vec![1e-5; t.len() * cells];
+    let mut fig = DensityMapFigure::new(DensityMap {
+        t: &t,
+        x_lo: lo,
+        x_hi: hi,
+        cells,
+        density: &density,
+    });
+    for (label, y, style) in [
+        ("solid", &y, CurveStyle::Solid),
+        ("dashed", &y2, CurveStyle::Dashed),
+        ("dotted", &y, CurveStyle::Dotted),
+        ("thin", &y2, CurveStyle::Thin),
+    ] {
+        fig.curves.push(Curve {
+            label: label.into(),
+            t: &t,
+            y,
+            style,
+        });
+    }
+    let png = dir.join("oscillating.png");
+    write_density_map(&fig, Some(&png), None)?;
+    keep(&[&png])?;
+    let img = image::open(&png)?.to_rgb8();
+    let (w, h) = img.dimensions();
+    let mut stray = 0;
+    for yy in 0..h {
+        for xx in 0..w {
+            let margin = yy >= h - 6 || yy < 3 || xx < 3;
+            if margin && img.get_pixel(xx, yy).0 != [255, 255, 255] {
+                stray += 1;
+            }
+        }
+    }
+    ensure!(stray == 0, "{stray} coloured pixels in the outer margins");
+    Ok(())
+}
