@@ -192,11 +192,10 @@ type SeedCase = (Histories, Vec<usize>, Vec<f64>, Vec<f64>);
 
 fn seed_response_case() -> &'static SeedCase {
     static CASE: OnceLock<SeedCase> = OnceLock::new();
-    let case = CASE.get_or_init(|| {
+    CASE.get_or_init(|| {
         let h = wheel_force_like(100, 15_001).expect("valid synthetic histories");
         let stations: Vec<usize> = (0..h.rows()).step_by(5).collect();
         let theta = (0..100).map(|q| q as f64 / 99.0).collect();
         (h, stations, vec![0.01; 100], theta)
-    });
-    case
+    })
 }
