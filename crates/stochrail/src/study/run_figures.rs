@@ -23,6 +23,19 @@ pub fn write_runs_figure(
     extras: &[(String, Vec<f64>)],
 ) -> Result<()> {
     let (mean, p05, p95) = band;
+    // p05 and p95 as one series (a gap between them), so that they share the legend's colour.
+    let band_x: Vec<f64> = t
+        .iter()
+        .chain([f64::NAN].iter())
+        .chain(t)
+        .copied()
+        .collect();
+    let band_y: Vec<f64> = p05
+        .iter()
+        .chain([f64::NAN].iter())
+        .chain(p95)
+        .copied()
+        .collect();
     let mut plot = LinePlot::new(
         &format!("{}: PDEM mean and band, extra runs", resp.name),
         "mileage from the switch toe (m)",
@@ -36,14 +49,8 @@ pub fn write_runs_figure(
     });
     plot.series.push(Series {
         label: band_label.to_string(),
-        x: t,
-        y: p05,
-        style: SeriesStyle::Dashed,
-    });
-    plot.series.push(Series {
-        label: String::new(),
-        x: t,
-        y: p95,
+        x: &band_x,
+        y: &band_y,
         style: SeriesStyle::Dashed,
     });
     for (label, y) in extras {
