@@ -68,6 +68,16 @@ pub fn write_runs_figure(
     )
 }
 
+/// A parameter value as a legend reads it: `inside distance 1.350 m`.
+pub fn parameter_label(parameter: &str, value: f64) -> String {
+    match parameter {
+        "inside_distance_m" => format!("inside distance {value:.3} m"),
+        "speed_kmh" => format!("speed {value:.0} km/h"),
+        "friction" => format!("friction {value:.3}"),
+        other => format!("{other} = {value}"),
+    }
+}
+
 /// The response that holds the vertical force of wheelset 1 on `rail`, if the study has one.
 fn force_response(responses: &[Response], rail: &str) -> Option<usize> {
     let direct = format!("ws1_q_{rail}");
@@ -172,8 +182,11 @@ pub fn write_transition_figures(
             for e in extras.iter().filter(|e| e.record.rows == mileage.len()) {
                 curves.push((
                     format!(
-                        "{rail}: {parameter} = {}",
-                        e.record.parameters.first().copied().unwrap_or(f64::NAN)
+                        "{rail}: {}",
+                        parameter_label(
+                            &parameter,
+                            e.record.parameters.first().copied().unwrap_or(f64::NAN)
+                        )
                     ),
                     rows.iter().map(|&k| e.response(r)[k]).collect(),
                     SeriesStyle::Dashed,
