@@ -273,6 +273,16 @@ fn bad_study_files_are_refused_with_the_field_named() -> TestResult {
             "track parameters cannot be random",
         ),
         ("length_m = 3.0", "length_m = -3.0", "run.length_m = -3"),
+        (
+            "length_m = 3.0",
+            "length_m = 3.0\ncontact = \"banana\"",
+            "run.contact = \"banana\": expected \"hertz\" or \"strip\"",
+        ),
+        (
+            "length_m = 3.0",
+            "length_m = 3.0\ncontact_damping_ns_per_m = -1.0",
+            "run.contact_damping_ns_per_m = -1",
+        ),
     ] {
         assert!(SMALL.contains(from), "{from}");
         let file = write_study(dir.path(), &SMALL.replacen(from, to, 1));
@@ -331,5 +341,30 @@ fn monte_carlo_verification_compares_with_the_pdem_study() -> TestResult {
         assert!((0.0..=1.0).contains(&ks), "{r}");
         assert!(r["stations_checked"].as_u64().is_some(), "{r}");
     }
+    Ok(())
+}
+
+/// The contact model and its damping are chosen in the study file and recorded with every sample's
+/// run; the strip model runs end to end.
+#[test]
+fn study_files_choose_the_contact_model_and_damping() -> TestResult {
+    let dir = tempfile::tempdir()?;
+    let text = SMALL
+        .replacen(
+            "length_m = 3.0",
+            "length_m = 1.0\ncontact = \"strip\"\ncontact_damping_ns_per_m = 5e4",
+            1,
+        )
+        .replacen("count = 7", "count = 3", 1);
+    let file = write_study(dir.path(), &text);
+    let out = dir.path().join("out");
+    let run = study(&["study", path(&file), "--out", path(&out)]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let manifest = std::fs::read_to_string(out.join("manifest.json"))?;
+    assert!(manifest.contains("\"contact\": \"strip\""), "{manifest}");
+    assert!(
+        manifest.contains("\"contact_damping_ns_per_m\": 50000.0"),
+        "{manifest}"
+    );
     Ok(())
 }

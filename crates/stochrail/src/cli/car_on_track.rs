@@ -43,6 +43,10 @@ pub struct CarArgs {
     /// Normal contact model: hertz or strip (Kik–Piotrowski) [default: hertz].
     #[arg(long, value_name = "MODEL", value_parser = parse_model)]
     pub contact: Option<NormalModel>,
+    /// Normal contact damping d (N·s/m), N = N_elastic + d·δ̇ while in contact [default: 1e5, the
+    /// seed's].
+    #[arg(long, value_name = "NS_PER_M", allow_hyphen_values = true)]
+    pub contact_damping: Option<f64>,
     /// Coefficient of friction [default: 0.4].
     #[arg(long)]
     pub friction: Option<f64>,
@@ -77,6 +81,8 @@ pub struct CarOnTrack {
     pub cant: Option<f64>,
     /// Normal contact model.
     pub contact: String,
+    /// Normal contact damping (N·s/m).
+    pub contact_damping_ns_per_m: f64,
     /// Friction coefficient.
     pub friction: f64,
     /// Speed (km/h).
@@ -95,6 +101,7 @@ impl CarArgs {
             gauge_height: self.gauge_height.or(base.gauge_height),
             cant: self.cant.or(base.cant),
             contact: self.contact.or(base.contact),
+            contact_damping: self.contact_damping.or(base.contact_damping),
             friction: self.friction.or(base.friction),
             speed: self.speed.or(base.speed),
             files: self.files.clone(),
@@ -112,6 +119,9 @@ impl CarArgs {
             gauge_height_m: self.gauge_height,
             cant: self.cant,
             contact: self.contact.unwrap_or_default().to_string(),
+            contact_damping_ns_per_m: self
+                .contact_damping
+                .unwrap_or(ContactModel::default().damping),
             friction: self.friction.unwrap_or(0.4),
             speed_kmh: self.speed.unwrap_or(400.0),
         }
@@ -158,8 +168,13 @@ impl CarOnTrack {
         let contact = ContactModel {
             normal: self.contact.parse()?,
             friction: self.friction,
+            damping: self.contact_damping_ns_per_m,
             ..ContactModel::default()
         };
+        let d = self.contact_damping_ns_per_m;
+        if !(d.is_finite() && (0.0..=1e8).contains(&d)) {
+            anyhow::bail!("--contact-damping {d}: expected N·s/m in [0, 1e8]");
+        }
         let speed = self.speed_kmh / 3.6;
         if !(self.speed_kmh.is_finite() && self.speed_kmh > 0.0 && self.speed_kmh <= 1000.0) {
             anyhow::bail!("--speed {}: expected km/h in (0, 1000]", self.speed_kmh);

@@ -315,6 +315,7 @@ fn finish(
             "reduction_s": f.model.seconds,
         })),
         "method": format!("{method:?}"),
+        "car": shared.car,
         "study": study,
         "samples": samples.len(),
         "extra_runs": extra_samples.len(),

@@ -126,7 +126,13 @@ impl Shared {
             gauge: None,
             gauge_height: None,
             cant: None,
-            contact: None,
+            contact: match &r.contact {
+                None => None,
+                Some(c) => Some(c.parse().map_err(|e: stochrail_contact::ContactError| {
+                    anyhow::anyhow!("{}: run.contact = \"{c}\": {e}", study.name)
+                })?),
+            },
+            contact_damping: r.contact_damping_ns_per_m,
             friction: Some(r.friction),
             speed: Some(r.speed_kmh),
             files: ProfileFileOptions::default(),

@@ -85,6 +85,13 @@ pub struct RunSection {
     /// Friction coefficient.
     #[serde(default = "friction")]
     pub friction: f64,
+    /// Normal contact model, `hertz` or `strip` (Kik–Piotrowski strips, FASTSIM per strip)
+    /// [default: hertz]. Not serialised when absent, so older studies keep their hash.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact: Option<String>,
+    /// Normal contact damping (N·s/m) [default: 1e5, the seed's].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact_damping_ns_per_m: Option<f64>,
     /// Start of wheelset 1 (m).
     #[serde(default)]
     pub start_m: f64,
@@ -380,6 +387,20 @@ impl StudyFile {
             return bad(format!(
                 "run.inside_distance_m = {}: expected metres in (1.3, 1.4) (SI units: 1.353, not 1353)",
                 r.inside_distance_m
+            ));
+        }
+        if let Some(c) = &r.contact
+            && c.parse::<stochrail_contact::NormalModel>().is_err()
+        {
+            return bad(format!(
+                "run.contact = \"{c}\": expected \"hertz\" or \"strip\""
+            ));
+        }
+        if let Some(d) = r.contact_damping_ns_per_m
+            && !(d.is_finite() && (0.0..=1e8).contains(&d))
+        {
+            return bad(format!(
+                "run.contact_damping_ns_per_m = {d}: expected N·s/m in [0, 1e8]"
             ));
         }
         if !(r.friction > 0.0 && r.friction <= 1.0) {
