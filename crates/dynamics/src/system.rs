@@ -279,7 +279,9 @@ impl CoupledSystem {
 
     /// The pose and motion of wheelset `i` relative to the rails of `side`, which are displaced by
     /// `dev`: the rail's deviation is a translation of the rail, so it is subtracted from the
-    /// wheelset's position and, through the slope along the track, from its velocity.
+    /// wheelset's position and, through the slope along the track, from its velocity; the yaw is
+    /// taken relative to the rail's direction too (the lateral slope turns it), so that a wheelset
+    /// following the rail has no lateral creepage (issue 13: with the yaw absolute, η carried −y_r′).
     pub fn wheel_motion(
         &self,
         q: &[f64],
@@ -293,7 +295,7 @@ impl CoupledSystem {
             y: q[k + 1] - dev.lateral,
             z: r0 + q[k + 2] - dev.vertical,
             roll: q[k + 3],
-            yaw: q[k + 5],
+            yaw: q[k + 5] - dev.lateral_slope,
         };
         let (sr, cr) = pose.roll.sin_cos();
         let (sy, cy) = pose.yaw.sin_cos();
