@@ -2,6 +2,7 @@
 //! that follows it — displaced with the rail, yawed with its slope, moving laterally at V·y_r′ — must
 //! see the same contact as on ideal track. The lateral velocity was corrected by −V·y_r′ while the yaw
 //! stayed absolute, which left a spurious lateral creepage −y_r′ (≈ 1e-3 here: several kN of creep).
+#![allow(clippy::unwrap_used)]
 
 mod common;
 use common::{crh380a, system, system_with};
