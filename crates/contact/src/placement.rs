@@ -33,6 +33,13 @@ pub struct PlacedRail {
     /// Velocity of the rail head (track y, z; m/s): a flexible track's vibration, subtracted from
     /// the wheel's in the creepages (zero on rigid track).
     pub velocity: [f64; 2],
+    /// For a rail whose section varies along the track: the section of the station ahead and
+    /// 1/(distance between the two stations) (1/m), so that the surface's change along the track
+    /// is known even at a station itself.
+    pub ahead: Option<(Arc<ProfileTable>, f64)>,
+    /// d(u_offset)/dx: how fast the rail moves laterally along the track (m/m; a receding stock
+    /// rail).
+    pub shift_slope: f64,
 }
 
 impl PlacedRail {
@@ -103,7 +110,30 @@ impl PlacedRail {
             u_offset,
             z_offset,
             velocity: [0.0; 2],
+            ahead: None,
+            shift_slope: 0.0,
         }
+    }
+
+    /// ∂(surface height)/∂x at the fixed lateral position `u` (m/m): the rail's change along the
+    /// track under a wheel that rolls over it at constant u. Zero on plain track.
+    #[inline]
+    pub fn height_rate_along(&self, u: f64) -> f64 {
+        let y = u - self.u_offset;
+        let mut rate = 0.0;
+        if let Some((ahead, inverse_spacing)) = &self.ahead
+            && let (Some(a), Some(b)) = (self.table.height(y), ahead.height(y))
+        {
+            rate += (b - a) * inverse_spacing;
+        }
+        if self.shift_slope != 0.0
+            && let Some((_, slope)) = self.height_and_slope(u)
+        {
+            // The section moves by shift_slope·dx towards +u: at fixed u the height changes by
+            // −slope·shift.
+            rate -= slope * self.shift_slope;
+        }
+        rate
     }
 
     /// Height of the head surface above the side frame's z = 0 at lateral position `u`.

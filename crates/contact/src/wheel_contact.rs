@@ -288,7 +288,12 @@ pub fn evaluate_wheel(
         };
         let (cos_g, abs_cos) = (g.angle.cos(), g.angle.cos().abs());
         let penetration = -g.gap * abs_cos;
-        let approach_rate = -dot(v, e_n);
+        // A rail that changes along the track (lowered switch and point rails, a receding stock
+        // rail, a falling wing rail) rises or falls under the rolling wheel: its surface moves along
+        // the normal at (V + ẋ)·∂h/∂x·cos θ. Only the rate of penetration sees it, not the
+        // creepages (the rail's material does not move).
+        let along = (motion.speed + motion.velocity[0]) * rails[g.rail].height_rate_along(g.u);
+        let approach_rate = -dot(v, e_n) + along * ct;
         let mut patch = PatchForce {
             geometry: g,
             penetration,

@@ -413,3 +413,61 @@ fn creepages_follow_from_the_kinematics() -> Result<(), ContactError> {
     assert!(out.patches[0].creep.fx < 0.0);
     Ok(())
 }
+
+/// Regression (issue 13, item 1): the normal damping sees the true rate of penetration. A rail whose
+/// section rises along the track (here by 1 mm over 1 m) under a wheel that rises with it at
+/// constant penetration gives no damping force, at a station and between two; the same wheel not
+/// rising is approached at V·∂h/∂x and damped accordingly. Before, the damping saw only the wheel's
+/// own vertical velocity (−1 kN here).
+#[test]
+fn a_wheel_following_a_rising_rail_at_constant_penetration_is_not_damped()
+-> Result<(), ContactError> {
+    let (rw, rr) = (0.5, 0.3);
+    let (w, rails) = elliptic_pair(rw, rr);
+    let rail = synthetic(ProfileKind::Rail, |y| -y * y / (2.0 * rr), -0.030, 0.030);
+    let (rise, spacing, speed) = (1e-3, 1.0, 10.0);
+    let higher = std::sync::Arc::new(rail.translated(0.0, rise).table(DEFAULT_STEP));
+    let model = ContactModel::default();
+    for weight in [0.0, 0.4] {
+        let mut rising = rails.clone();
+        if weight > 0.0 {
+            rising[0].next = Some((higher.clone(), weight));
+        }
+        rising[0].ahead = Some((higher.clone(), 1.0 / spacing));
+        let pose = WheelsetPose {
+            z: R0 - 2e-5 + weight * rise,
+            ..WheelsetPose::default()
+        };
+        let elastic = evaluate(
+            &w,
+            &rising,
+            pose,
+            &ContactModel {
+                damping: 0.0,
+                ..model
+            },
+        )?
+        .patches[0]
+            .normal_force;
+        assert!(elastic > 1e3, "{elastic}");
+        let mut ws = ContactWorkspace::default();
+        let mut out = WheelContact::default();
+        let mut motion = WheelsetMotion::rolling(pose, speed, R0);
+        motion.velocity[2] = speed * rise / spacing;
+        evaluate_wheel(&w, &rising, &motion, &model, &mut ws, &mut out)?;
+        let n = out.patches[0].normal_force;
+        assert!(
+            (n - elastic).abs() < 1.0,
+            "weight {weight}: {n} N with damping vs {elastic} N elastic"
+        );
+        // Not rising with the rail: approached at V·∂h/∂x = 1 cm/s, damped by d·0.01 = 1 kN.
+        motion.velocity[2] = 0.0;
+        evaluate_wheel(&w, &rising, &motion, &model, &mut ws, &mut out)?;
+        let n = out.patches[0].normal_force;
+        assert!(
+            (n - elastic - 1e3).abs() < 5.0,
+            "weight {weight}: {n} N vs {elastic} + 1 kN"
+        );
+    }
+    Ok(())
+}

@@ -109,6 +109,12 @@ pub struct RailAt<'a> {
     pub next: Option<(&'a Arc<ProfileTable>, f64)>,
     /// Lateral shift towards the field side (m).
     pub shift: f64,
+    /// The section of the station ahead and 1/(its distance from the one at or before x), where the
+    /// two differ (also at a station itself): the rail's change along the track, d/dx of the
+    /// surface at a fixed lateral position, for the normal contact's rate of penetration.
+    pub ahead: Option<(&'a Arc<ProfileTable>, f64)>,
+    /// d(shift)/dx (m/m).
+    pub shift_slope: f64,
 }
 
 /// A rail body of one side.
@@ -152,6 +158,8 @@ impl RailLine {
                 table,
                 next: None,
                 shift: 0.0,
+                ahead: None,
+                shift_slope: 0.0,
             },
             RailGeometry::Shifted {
                 table,
@@ -162,6 +170,8 @@ impl RailLine {
                 table,
                 next: None,
                 shift: linear(xs, shift, x),
+                ahead: None,
+                shift_slope: linear_slope(xs, shift, x),
             },
             RailGeometry::Stations { x: xs, tables } => {
                 let n = xs.len();
@@ -171,6 +181,8 @@ impl RailLine {
                         table: &tables[0],
                         next: None,
                         shift: 0.0,
+                        ahead: None,
+                        shift_slope: 0.0,
                     }
                 } else if x >= xs[n - 1] {
                     RailAt {
@@ -178,22 +190,36 @@ impl RailLine {
                         table: &tables[n - 1],
                         next: None,
                         shift: 0.0,
+                        ahead: None,
+                        shift_slope: 0.0,
                     }
                 } else {
                     let k = xs.partition_point(|&s| s <= x) - 1;
                     let w = (x - xs[k]) / (xs[k + 1] - xs[k]);
-                    let next = (!Arc::ptr_eq(&tables[k], &tables[k + 1]) && w > 0.0)
-                        .then_some((&tables[k + 1], w));
+                    let differ = !Arc::ptr_eq(&tables[k], &tables[k + 1]);
+                    let next = (differ && w > 0.0).then_some((&tables[k + 1], w));
                     RailAt {
                         stretch,
                         table: &tables[k],
                         next,
                         shift: 0.0,
+                        ahead: differ.then(|| (&tables[k + 1], 1.0 / (xs[k + 1] - xs[k]))),
+                        shift_slope: 0.0,
                     }
                 }
             }
         })
     }
+}
+
+/// The slope of [`linear`] at x (0 beyond the ends).
+fn linear_slope(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let n = xs.len();
+    if n < 2 || x < xs[0] || x >= xs[n - 1] {
+        return 0.0;
+    }
+    let k = xs.partition_point(|&s| s <= x) - 1;
+    (ys[k + 1] - ys[k]) / (xs[k + 1] - xs[k])
 }
 
 /// Linear interpolation in a table, held beyond its ends.

@@ -348,6 +348,8 @@ impl Turnout {
                 u_offset: self.u_offset + at.shift,
                 z_offset: self.z_offset,
                 velocity: [0.0; 2],
+                ahead: at.ahead.map(|(t, inv)| (t.clone(), inv)),
+                shift_slope: at.shift_slope,
             });
             names.push(
                 self.rail_names[si]
