@@ -341,6 +341,25 @@ fn monte_carlo_verification_compares_with_the_pdem_study() -> TestResult {
         assert!((0.0..=1.0).contains(&ks), "{r}");
         assert!(r["stations_checked"].as_u64().is_some(), "{r}");
     }
+    // A PDEM folder of another run is refused, naming what differs.
+    let plan_file = pdem.join("study.json");
+    let mut plan: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&plan_file)?)?;
+    plan["study"]["run"]["speed_kmh"] = serde_json::json!(250.0);
+    std::fs::write(&plan_file, serde_json::to_string(&plan)?)?;
+    let run = study(&[
+        "study",
+        path(&file),
+        "--method",
+        "mc",
+        "--samples",
+        "24",
+        "--compare",
+        path(&pdem),
+        "--out",
+        path(&mc),
+    ]);
+    assert!(!run.status.success());
+    assert!(stderr(&run).contains("[run] differs"), "{}", stderr(&run));
     Ok(())
 }
 

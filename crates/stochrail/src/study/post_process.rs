@@ -818,6 +818,22 @@ pub fn compare_with_pdem(
     responses: &[Response],
     mc: &[Sample],
 ) -> Result<Vec<Verification>> {
+    // The PDEM study must be the same run with the same random parameters and responses.
+    let plan_file = pdem_dir.join("study.json");
+    let plan: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&plan_file).with_context(|| {
+            format!("{}: cannot read the PDEM study's plan", plan_file.display())
+        })?)
+        .with_context(|| format!("{}: not a study plan", plan_file.display()))?;
+    let ours = serde_json::to_value(study)?;
+    for part in ["run", "random", "responses"] {
+        if plan["study"][part] != ours[part] {
+            bail!(
+                "{}: the PDEM study's [{part}] differs from this study's: not the same question",
+                plan_file.display()
+            );
+        }
+    }
     let dir = super::sample_store::samples_dir(pdem_dir);
     let mut pdem: Vec<Sample> = Vec::new();
     for i in super::sample_store::finished(&dir) {
