@@ -97,7 +97,7 @@ pub fn characteristics_density(
     } else {
         CellGeometry::neighbours(parameters.values, s, n)
     };
-    let densities: Vec<StationDensity> = stations
+    let densities = stations
         .par_iter()
         .map_init(
             || Vec::with_capacity(n),
@@ -106,7 +106,7 @@ pub fn characteristics_density(
                 station(values, probability, atom, &geometry, settings.cells)
             },
         )
-        .collect();
+        .collect::<Result<Vec<StationDensity>, _>>()?;
     Ok(DensityField {
         stations: stations.to_vec(),
         t: stations.iter().map(|&k| histories.t()[k]).collect(),
@@ -213,7 +213,7 @@ fn station(
     atom: Option<f64>,
     geometry: &CellGeometry,
     cells: usize,
-) -> StationDensity {
+) -> Result<StationDensity, PdemError> {
     let mut pieces: Vec<(f64, f64, f64)> = Vec::with_capacity(2 * x.len());
     let mut atom_mass = 0.0;
     match geometry {
@@ -264,25 +264,15 @@ fn station(
         }
     }
     let continuous: f64 = pieces.iter().map(|p| p.2).sum();
-    let (grid, values) = match pieces_support(&pieces).and_then(|(lo, hi)| {
-        let g = support_grid(lo, hi, cells)?;
-        Some(g)
-    }) {
-        Some(g) => {
-            let mut row = vec![0.0; g.cells()];
-            deposit_pieces(&pieces, &g, &mut row);
-            (g, row)
-        }
-        None => {
-            let centre = atom.unwrap_or(0.0);
-            let g = support_grid(centre, centre, cells).unwrap_or_else(|| {
-                // support_grid only fails for non-finite values, which the inputs exclude.
-                crate::grid::Grid::new(-1.0, 1.0, cells).unwrap_or_else(|_| unreachable!())
-            });
-            (g, vec![0.0; g.cells()])
-        }
-    };
-    StationDensity {
+    // No continuous part: an empty grid around the atom.
+    let centre = atom.unwrap_or(0.0);
+    let (lo, hi) = pieces_support(&pieces).unwrap_or((centre, centre));
+    let grid = support_grid(lo, hi, cells).ok_or_else(|| {
+        PdemError::InvalidGrid(format!("no grid of {cells} cells over [{lo}, {hi}]"))
+    })?;
+    let mut values = vec![0.0; grid.cells()];
+    deposit_pieces(&pieces, &grid, &mut values);
+    Ok(StationDensity {
         grid,
         values,
         atom: (atom_mass > 0.0).then(|| Atom {
@@ -295,7 +285,7 @@ fn station(
             in_atom: atom_mass,
             ..MassBalance::default()
         },
-    }
+    })
 }
 
 /// |∇X| at point q from a least-squares fit to its nearest neighbours outside the atom, or `None`

@@ -333,29 +333,16 @@ impl PointTrack {
 
     /// Makes `buf` hold global cells `[cell − PAD, cell + len + PAD)`, keeping the current values.
     fn place(&mut self, cell: i64, len: usize) {
-        let (want_lo, want_hi) = (cell - PAD as i64, cell + (len + PAD) as i64);
-        let have_lo = self.first;
-        let have_hi = self.first + self.buf.len() as i64;
+        // The cells needed: the wanted ones and, when active, the current ones, each with PAD.
+        let (mut lo_cell, mut hi_cell) = (cell - PAD as i64, cell + (len + PAD) as i64);
         if self.active() {
-            let (a, b) = (
-                self.first + self.lo as i64 - PAD as i64,
-                self.first + self.hi as i64 + PAD as i64,
-            );
-            if want_lo >= have_lo && want_hi <= have_hi && a >= have_lo && b <= have_hi {
-                return;
-            }
-        } else if want_lo >= have_lo && want_hi <= have_hi {
+            lo_cell = lo_cell.min(self.first + self.lo as i64 - PAD as i64);
+            hi_cell = hi_cell.max(self.first + self.hi as i64 + PAD as i64);
+        }
+        if lo_cell >= self.first && hi_cell <= self.first + self.buf.len() as i64 {
             return;
         }
         // Rebuild with slack, copying the active cells.
-        let (lo_cell, hi_cell) = if self.active() {
-            (
-                want_lo.min(self.first + self.lo as i64 - PAD as i64),
-                want_hi.max(self.first + self.hi as i64 + PAD as i64),
-            )
-        } else {
-            (want_lo, want_hi)
-        };
         let slack = ((hi_cell - lo_cell) as usize).max(16);
         let new_first = lo_cell - slack as i64;
         let mut buf = vec![0.0; (hi_cell - lo_cell) as usize + 2 * slack];

@@ -60,5 +60,5 @@ pub use histories::Histories;
 pub use kernel::{Bandwidth, kernel_density};
 pub use limiter::Limiter;
 pub use point_set::{Assignment, PointMethod, PointSet, PointSetOptions, representative_points};
-pub use station_density::{Atom, DensityField, FieldMethod, StationDensity};
+pub use station_density::{Atom, DensityField, FieldMethod, StationDensity, deposit_pieces};
 pub use statistics::{DensityStatistics, STANDARD_QUANTILES, point_set_moments};

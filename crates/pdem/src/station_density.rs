@@ -2,6 +2,8 @@
 //! exact value taken with positive probability, e.g. 0 N on a rail that the wheel does not touch)
 //! plus a density on a grid of the station's own, sized to where the probability is.
 
+use std::borrow::Cow;
+
 use crate::cdf::Cdf;
 use crate::density::{DensityEvolution, MassBalance, SolverStatistics};
 use crate::grid::Grid;
@@ -40,23 +42,40 @@ pub struct StationDensity {
 }
 
 impl StationDensity {
-    /// The CDF of the whole distribution (continuous part and atom).
-    pub fn cdf(&self) -> Cdf {
-        let atoms: Vec<(f64, f64)> = self.atom.iter().map(|a| (a.value, a.probability)).collect();
+    /// The continuous part as uniform pieces `(lo, hi, mass)`: the exact form where there is one,
+    /// else one piece per grid cell with a non-zero density.
+    pub fn pieces(&self) -> Cow<'_, [(f64, f64, f64)]> {
         match &self.exact {
-            Some(e) => Cdf::from_pieces(&e.pieces, &atoms),
+            Some(e) => Cow::Borrowed(&e.pieces),
             None => {
                 let dx = self.grid.dx();
-                let pieces: Vec<(f64, f64, f64)> = self
-                    .values
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, v)| **v > 0.0)
-                    .map(|(i, v)| (self.grid.edge(i), self.grid.edge(i + 1), v * dx))
-                    .collect();
-                Cdf::from_pieces(&pieces, &atoms)
+                Cow::Owned(
+                    self.values
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| **v != 0.0)
+                        .map(|(i, v)| (self.grid.edge(i), self.grid.edge(i + 1), v * dx))
+                        .collect(),
+                )
             }
         }
+    }
+
+    /// The smallest and largest value the continuous part reaches, or `None` when it is empty.
+    pub fn support(&self) -> Option<(f64, f64)> {
+        pieces_support(&self.pieces())
+    }
+
+    /// The CDF of the whole distribution (continuous part and atom). Negative cell values (a
+    /// non-TVD scheme's undershoots) are left out of it.
+    pub fn cdf(&self) -> Cdf {
+        let atoms: Vec<(f64, f64)> = self.atom.iter().map(|a| (a.value, a.probability)).collect();
+        let pieces = self.pieces();
+        if self.exact.is_some() {
+            return Cdf::from_pieces(&pieces, &atoms);
+        }
+        let positive: Vec<(f64, f64, f64)> = pieces.iter().copied().filter(|p| p.2 > 0.0).collect();
+        Cdf::from_pieces(&positive, &atoms)
     }
 
     /// Mass of the continuous part.
@@ -241,37 +260,15 @@ impl DensityField {
 
 /// Resamples `d`'s continuous part onto `cells` cells over its support into `row`; returns the grid.
 fn resample(d: &StationDensity, cells: usize, row: &mut [f64]) -> Grid {
-    let support = match &d.exact {
-        Some(e) => pieces_support(&e.pieces),
-        None => {
-            let first = d.values.iter().position(|v| *v != 0.0);
-            let last = d.values.iter().rposition(|v| *v != 0.0);
-            first
-                .zip(last)
-                .map(|(f, l)| (d.grid.edge(f), d.grid.edge(l + 1)))
-        }
-    };
-    let Some(g) = support.and_then(|(lo, hi)| support_grid(lo, hi, cells)) else {
+    let pieces = d.pieces();
+    let Some(g) = pieces_support(&pieces).and_then(|(lo, hi)| support_grid(lo, hi, cells)) else {
         // No continuous part: an empty grid of the same size around the atom (or the old grid).
         let c = d
             .atom
             .map_or(0.5 * (d.grid.lo() + d.grid.hi()), |a| a.value);
         return support_grid(c, c, cells).unwrap_or(d.grid);
     };
-    match &d.exact {
-        Some(e) => deposit_pieces(&e.pieces, &g, row),
-        None => {
-            let dx = d.grid.dx();
-            let pieces: Vec<(f64, f64, f64)> = d
-                .values
-                .iter()
-                .enumerate()
-                .filter(|(_, v)| **v != 0.0)
-                .map(|(i, v)| (d.grid.edge(i), d.grid.edge(i + 1), v * dx))
-                .collect();
-            deposit_pieces(&pieces, &g, row);
-        }
-    }
+    deposit_pieces(&pieces, &g, row);
     g
 }
 
@@ -301,8 +298,9 @@ pub(crate) fn support_grid(lo: f64, hi: f64, cells: usize) -> Option<Grid> {
 }
 
 /// Adds the density of the uniform pieces `(lo, hi, mass)` to `row` on `grid`, each cell receiving
-/// the exact mass of its overlap (a point mass goes to the cell that holds it).
-pub(crate) fn deposit_pieces(pieces: &[(f64, f64, f64)], grid: &Grid, row: &mut [f64]) {
+/// the exact mass of its overlap (a point mass goes to the cell that holds it, or to the end cell
+/// when it lies beyond the grid; the parts of uniform pieces beyond the grid are dropped).
+pub fn deposit_pieces(pieces: &[(f64, f64, f64)], grid: &Grid, row: &mut [f64]) {
     let (n, dx, lo) = (grid.cells(), grid.dx(), grid.lo());
     let cell_of = |x: f64| (((x - lo) / dx).floor().max(0.0) as usize).min(n - 1);
     for &(a, b, w) in pieces {

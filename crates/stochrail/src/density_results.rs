@@ -7,7 +7,7 @@ use std::path::Path;
 use anyhow::{Result, bail};
 use stochrail_pdem::{
     DensityEvolution, DensityField, DensityStatistics, FieldMethod, Grid, Histories,
-    STANDARD_QUANTILES, point_set_moments,
+    STANDARD_QUANTILES, deposit_pieces, point_set_moments,
 };
 
 use crate::io::atomic::write_atomically;
@@ -237,9 +237,6 @@ impl DensityResults {
                 attributes: with_units(&format!("quantile {name} of the distribution"), x_units),
             });
         }
-        let mut atom_value_attributes =
-            with_units("value taken with positive probability (atom)", x_units);
-        atom_value_attributes.push(("_FillValue", "NaN".to_string()));
         variables.extend([
             Variable {
                 name: "mass",
@@ -287,7 +284,6 @@ impl DensityResults {
                 attributes: with_units("probability-weighted std of the point values", x_units),
             },
         ]);
-        let _ = atom_value_attributes;
         let mut attrs = vec![
             ("Conventions", "CF-1.8".to_string()),
             ("source", format!("stochrail {}", env!("CARGO_PKG_VERSION"))),
@@ -332,14 +328,14 @@ impl DensityResults {
         )
     }
 
-    /// Draws the density map with the mean and p05/p95 curves and the `extra` curves.
+    /// Draws the density map with the mean and p05/p95 curves and the `extra` curves (or the
+    /// density alone, see [`FigureOptions`]).
     ///
     /// A field on one common grid is drawn as it is, with one colour scale. A field whose stations
     /// have grids of their own (sized to the local spread) is drawn on a common display grid that
     /// covers every station: each station's probability per display cell (the atom added to its
     /// cell) divided by the largest at that station, so that a narrow density shows as brightly
-    /// as a wide one. With `envelope_window`, p05 and p95 are drawn as their lower and upper
-    /// envelopes over that window, which keeps curves that oscillate within it readable.
+    /// as a wide one.
     #[allow(clippy::too_many_arguments)]
     pub fn write_figure_with(
         &self,
@@ -353,45 +349,34 @@ impl DensityResults {
     ) -> Result<()> {
         let e = &self.field;
         let mean: Vec<f64> = self.stats.iter().map(|s| s.mean).collect();
-        let mut p05: Vec<f64> = self.stats.iter().map(|s| s.quantiles[1]).collect();
-        let mut p95: Vec<f64> = self.stats.iter().map(|s| s.quantiles[3]).collect();
-        let band_label = match options.envelope_window {
-            Some(w) => {
-                p05 = running_envelope(&e.t, &p05, w, f64::min);
-                p95 = running_envelope(&e.t, &p95, w, f64::max);
-                format!("p05, p95 (envelopes over {w} m)")
-            }
-            None => "p05, p95".to_string(),
-        };
-        let thin = options.envelope_window.is_some();
-        let mut curves = vec![
-            Curve {
-                label: "mean".into(),
-                t: &e.t,
-                y: &mean,
-                style: if thin {
-                    CurveStyle::Thin
-                } else {
-                    CurveStyle::Solid
+        let p05: Vec<f64> = self.stats.iter().map(|s| s.quantiles[1]).collect();
+        let p95: Vec<f64> = self.stats.iter().map(|s| s.quantiles[3]).collect();
+        let curves = if options.density_only {
+            Vec::new()
+        } else {
+            let mut curves = vec![
+                Curve {
+                    label: "mean".into(),
+                    t: &e.t,
+                    y: &mean,
+                    style: CurveStyle::Solid,
                 },
-            },
-            Curve {
-                label: band_label,
-                t: &e.t,
-                y: &p05,
-                style: CurveStyle::Dotted,
-            },
-            Curve {
-                label: String::new(),
-                t: &e.t,
-                y: &p95,
-                style: CurveStyle::Dotted,
-            },
-        ];
-        curves.extend(extra);
-        if options.density_only {
-            curves.clear();
-        }
+                Curve {
+                    label: "p05, p95".into(),
+                    t: &e.t,
+                    y: &p05,
+                    style: CurveStyle::Dotted,
+                },
+                Curve {
+                    label: String::new(),
+                    t: &e.t,
+                    y: &p95,
+                    style: CurveStyle::Dotted,
+                },
+            ];
+            curves.extend(extra);
+            curves
+        };
         let (display, colour_limit, colour_label) = match e.common_grid() {
             Some(g) => {
                 let (_, density) = self.output_grids();
@@ -431,18 +416,17 @@ impl DensityResults {
     }
 
     /// The field on one display grid over every station's support, its atoms and the curves: per
-    /// station the probability of each display cell (atom included) over the largest.
+    /// station the probability of each display cell (atom included) over the largest. Each
+    /// station is deposited from its own form (exact pieces or its native grid), not from the
+    /// coarser output grid of the files.
     fn display_grid(&self, curves: &[Curve]) -> Result<(Grid, Vec<f64>)> {
-        let (grids, density) = self.output_grids();
-        let n = grids.first().map_or(0, |g| g.cells());
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for (s, g) in grids.iter().enumerate() {
-            let row = &density[s * n..(s + 1) * n];
-            if row.iter().any(|v| *v > 0.0) {
-                lo = lo.min(g.lo());
-                hi = hi.max(g.hi());
+        for (d, st) in self.field.densities.iter().zip(&self.stats) {
+            if let Some((a, b)) = d.support() {
+                lo = lo.min(a);
+                hi = hi.max(b);
             }
-            if let Some(a) = self.stats[s].atom {
+            if let Some(a) = st.atom {
                 lo = lo.min(a.value);
                 hi = hi.max(a.value);
             }
@@ -465,25 +449,22 @@ impl DensityResults {
         let grid = Grid::new(lo, hi, DISPLAY_CELLS)?;
         let mut out = vec![0.0; self.field.station_count() * DISPLAY_CELLS];
         let dx = grid.dx();
-        for (s, g) in grids.iter().enumerate() {
-            let row = &mut out[s * DISPLAY_CELLS..(s + 1) * DISPLAY_CELLS];
-            let src = &density[s * n..(s + 1) * n];
-            let gdx = g.dx();
-            for (i, &v) in src.iter().enumerate() {
-                if v <= 0.0 {
-                    continue;
-                }
-                let (a, b) = (g.edge(i), g.edge(i + 1));
-                let j0 = (((a - lo) / dx).floor().max(0.0) as usize).min(DISPLAY_CELLS - 1);
-                let j1 = (((b - lo) / dx).floor().max(0.0) as usize).min(DISPLAY_CELLS - 1);
-                for (j, cell) in row.iter_mut().enumerate().take(j1 + 1).skip(j0) {
-                    let overlap = (b.min(grid.edge(j + 1)) - a.max(grid.edge(j))).max(0.0);
-                    *cell += v * gdx * overlap / (b - a);
-                }
-            }
-            if let Some(a) = self.stats[s].atom {
+        let mut undilated = vec![0.0; DISPLAY_CELLS];
+        for ((d, st), row) in self
+            .field
+            .densities
+            .iter()
+            .zip(&self.stats)
+            .zip(out.chunks_exact_mut(DISPLAY_CELLS))
+        {
+            // Densities: the atom enters as its probability over the cell width, so that every
+            // cell holds its probability over dx before the normalisation.
+            let positive: Vec<(f64, f64, f64)> =
+                d.pieces().iter().copied().filter(|p| p.2 > 0.0).collect();
+            deposit_pieces(&positive, &grid, row);
+            if let Some(a) = st.atom {
                 let j = (((a.value - lo) / dx).floor().max(0.0) as usize).min(DISPLAY_CELLS - 1);
-                row[j] += a.probability;
+                row[j] += a.probability / dx;
             }
             let top = row.iter().copied().fold(0.0, f64::max);
             if top > 0.0 {
@@ -492,15 +473,14 @@ impl DensityResults {
                 }
             }
             // A band narrower than a few pixels (a wheel force whose spread is 0.5 % of its
-            // range) would vanish under the curves: each cell shows the largest value within
-            // DILATE cells.
-            let src = row.to_vec();
+            // range) would vanish: each cell shows the largest value within DILATE cells.
+            undilated.copy_from_slice(row);
             for (j, v) in row.iter_mut().enumerate() {
                 let (a, b) = (
                     j.saturating_sub(DILATE),
                     (j + DILATE + 1).min(DISPLAY_CELLS),
                 );
-                *v = src[a..b].iter().copied().fold(0.0, f64::max);
+                *v = undilated[a..b].iter().copied().fold(0.0, f64::max);
             }
         }
         Ok((grid, out))
@@ -515,8 +495,6 @@ const DILATE: usize = 3;
 /// Options of [`DensityResults::write_figure_with`].
 #[derive(Debug, Clone, Default)]
 pub struct FigureOptions {
-    /// Draw p05/p95 as their envelopes over this window (units of the evolution coordinate).
-    pub envelope_window: Option<f64>,
     /// Draw the density alone, without the mean and quantile curves (a narrow band would vanish
     /// under them; the study draws them in a figure of their own).
     pub density_only: bool,

@@ -49,24 +49,11 @@ pub enum CurveStyle {
     Dashed,
     /// A dotted light-grey line.
     Dotted,
-    /// A thin solid white line (for curves that oscillate within a few pixels).
-    Thin,
-    /// A thin dashed white line.
-    ThinDashed,
 }
 
 impl CurveStyle {
     fn stroke(self, s: Scale) -> Stroke {
         let casing = RGBColor(0, 0, 0).mix(0.6);
-        if matches!(self, Self::Thin | Self::ThinDashed) {
-            let width = s.stroke(1.5).max(1);
-            return Stroke {
-                colour: WHITE.to_rgba(),
-                width,
-                dash: (self == Self::ThinDashed).then(|| (s.stroke(10.0), s.stroke(6.0))),
-                casing: Some((casing, width + 2 * s.stroke(1.0).max(1))),
-            };
-        }
         let (colour, dash) = match self {
             Self::Solid => (WHITE, None),
             Self::Dashed => (WHITE, Some((s.stroke(16.0), s.stroke(9.0)))),
@@ -74,7 +61,6 @@ impl CurveStyle {
                 RGBColor(205, 205, 205),
                 Some((s.stroke(4.0), s.stroke(6.0))),
             ),
-            Self::Thin | Self::ThinDashed => (WHITE, None),
         };
         // Odd widths, so the casing shows equally on both sides.
         let width = s.stroke(3.0) | 1;

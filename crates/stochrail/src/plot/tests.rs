@@ -478,7 +478,6 @@ fn oscillating_curves_stay_inside_the_axes() -> Result<()> {
         ("solid", &y, CurveStyle::Solid),
         ("dashed", &y2, CurveStyle::Dashed),
         ("dotted", &y, CurveStyle::Dotted),
-        ("thin", &y2, CurveStyle::Thin),
     ] {
         fig.curves.push(Curve {
             label: label.into(),

@@ -7,6 +7,7 @@ use stochrail_pdem::{
     default_range, kernel_density, solve_gdee, solve_gdee_comoving,
 };
 
+use super::sample_store::Sample;
 use super::study_file::{GdeeMethod, GdeeSection};
 use crate::density_results::OUTPUT_CELLS;
 
@@ -86,6 +87,20 @@ pub fn evolve(
         ),
     });
     field.context("the GDEE")
+}
+
+/// The histories of response `r` of `samples` (one point per sample, in their order) at every row of
+/// `mileage`.
+pub fn response_histories(samples: &[Sample], r: usize, mileage: &[f64]) -> Result<Histories> {
+    let values = samples
+        .iter()
+        .flat_map(|s| s.response(r).iter().copied())
+        .collect();
+    Ok(Histories::from_point_major(
+        mileage.to_vec(),
+        values,
+        samples.len(),
+    )?)
 }
 
 /// Every method, for the verification against Monte Carlo.

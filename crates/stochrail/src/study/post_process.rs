@@ -12,7 +12,7 @@ use stochrail_pdem::atom::atom_value;
 use stochrail_pdem::extreme_value::{ExtremeValueSettings, equivalent_extreme_value_distribution};
 use stochrail_pdem::{AtomRule, Histories};
 
-use super::density_method::{ALL_METHODS, evolve, method_name};
+use super::density_method::{ALL_METHODS, evolve, method_name, response_histories};
 use super::responses::Response;
 use super::run_figures::{parameter_label, write_runs_figure, write_transition_figures};
 use super::sample_store::Sample;
@@ -315,13 +315,7 @@ pub fn post_process(
             // The density evolves through every row at the channel pitch (the velocities of the
             // GDEE are differences of the stored histories, so a coarser sampling would steepen
             // the jumps of a rail taking the load) and is kept at the stations.
-            let mut all = Vec::with_capacity(rows * n);
-            for k in 0..rows {
-                for s in samples {
-                    all.push(s.response(r)[k]);
-                }
-            }
-            let histories = Histories::from_row_major(mileage.clone(), &all, n)?;
+            let histories = response_histories(samples, r, &mileage)?;
             let field = evolve(
                 study.gdee.method,
                 &study.gdee,
@@ -376,11 +370,7 @@ pub fn post_process(
                 ),
                 Colormap::default(),
                 Vec::new(),
-                &FigureOptions {
-                    envelope_window: (study.gdee.envelope_window_m > 0.0)
-                        .then_some(study.gdee.envelope_window_m),
-                    density_only: true,
-                },
+                &FigureOptions { density_only: true },
             )?;
             for s in &results.stats {
                 mean.push(s.mean);
@@ -877,13 +867,7 @@ pub fn compare_with_pdem(
         .collect();
     let mut table = Vec::new();
     for (r, resp) in responses.iter().enumerate() {
-        let mut all = Vec::with_capacity(rows * n);
-        for k in 0..rows {
-            for s in &pdem {
-                all.push(s.response(r)[k]);
-            }
-        }
-        let histories = Histories::from_row_major(mileage.clone(), &all, n)?;
+        let histories = response_histories(&pdem, r, &mileage)?;
         // Monte Carlo per station: sorted values, mean and std.
         let mc_rows: Vec<Vec<f64>> = stations
             .iter()

@@ -5,9 +5,8 @@
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use stochrail_pdem::Histories;
 
-use super::density_method::evolve;
+use super::density_method::{evolve, response_histories};
 use super::responses::Response;
 use super::sample_store::Sample;
 use super::study_file::StudyFile;
@@ -119,7 +118,6 @@ pub fn write_transition_figures(
         .random
         .first()
         .map_or(String::new(), |p| p.parameter.clone());
-    let n = samples.len();
     let mut written = Vec::new();
     for (from, to) in keys {
         let (Some(rf), Some(rt)) = (
@@ -155,13 +153,7 @@ pub fn write_transition_figures(
         let t: Vec<f64> = rows.iter().map(|&k| mileage[k]).collect();
         let mut curves: Vec<(String, Vec<f64>, SeriesStyle)> = Vec::new();
         for (r, rail) in [(rf, &from), (rt, &to)] {
-            let mut all = Vec::with_capacity(mileage.len() * n);
-            for k in 0..mileage.len() {
-                for s in samples {
-                    all.push(s.response(r)[k]);
-                }
-            }
-            let histories = Histories::from_row_major(mileage.to_vec(), &all, n)?;
+            let histories = response_histories(samples, r, mileage)?;
             let field = evolve(
                 study.gdee.method,
                 &study.gdee,
