@@ -27,8 +27,10 @@
 use serde::{Deserialize, Serialize};
 use stochrail_dynamics::{Irregularities, Track};
 use stochrail_irregularity::{
-    MileageGrid, RandomFunctionField, SpectralModel, Spectrum, WavelengthBand,
+    LatticeLayout, MileageGrid, RandomFunctionField, Spectrum, WavelengthBand,
 };
+use stochrail_pdem::PointMethod;
+use stochrail_pdem::lattice::best_korobov_lattice;
 
 use crate::choices::{DistributionKind, RandomParameterName};
 use crate::error::StudyError;
@@ -51,7 +53,8 @@ pub struct IrregularitySection {
     /// Wavelength band [λ_min, λ_max] (m).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub band_m: Option<[f64; 2]>,
-    /// Spectral terms per component [default: (f_max − f_min)·length_m, at least 64].
+    /// Spectral terms per component, logarithmically spaced over the band [default and most: what
+    /// the point set carries exactly, ⌊free frequency pairs / 4⌋ ≈ (count − 1)/8].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub terms: Option<usize>,
     /// Fade in/out length (m).
@@ -124,13 +127,24 @@ impl RandomIrregularity {
             }
             None => spectrum.default_band().map_err(|e| at(e.to_string()))?,
         };
-        let length = study.run.length_m;
-        let terms = section
-            .terms
-            .unwrap_or_else(|| SpectralModel::terms_for_length(&band, length));
-        let model = SpectralModel::new(spectrum, band, terms).map_err(|e| at(e.to_string()))?;
-        let field = RandomFunctionField::new(model, dims).map_err(|e| at(e.to_string()))?;
-        let grid = MileageGrid::new(study.run.start_m, length, band.min_m() / 8.0)
+        if study.points.method == PointMethod::Gf {
+            return Err(
+                "points.method = \"gf\": the random field's harmonics are chosen for the lattice of the point set, and gf moves the points off it; use glp or inverse-cdf".to_string(),
+            );
+        }
+        // The lattice the study's points are built on: the field's harmonics are chosen so that
+        // its points reproduce the field's covariance exactly (RandomFunctionField::on_lattice).
+        let n = study.points.count;
+        let vector = best_korobov_lattice(n, study.random.len()).vector;
+        let theta = positions.iter().map(|&k| vector[k]).collect();
+        let others = (0..study.random.len())
+            .filter(|k| !positions.contains(k))
+            .map(|k| vector[k])
+            .collect();
+        let layout = LatticeLayout::new(n, theta, others).map_err(|e| at(e.to_string()))?;
+        let field = RandomFunctionField::on_lattice(spectrum, band, &layout, section.terms)
+            .map_err(|e| at(format!("terms: {e}")))?;
+        let grid = MileageGrid::new(study.run.start_m, study.run.length_m, band.min_m() / 8.0)
             .map_err(|e| at(e.to_string()))?;
         if !(section.taper_m.is_finite() && section.taper_m >= 0.0) {
             return Err(at(format!(

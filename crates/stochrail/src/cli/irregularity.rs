@@ -14,7 +14,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use stochrail_io::atomic::write_atomically;
 use stochrail_irregularity::{
-    MileageGrid, PsdEstimate, RandomFunctionField, RandomPhaseField, SpectralModel, Spectrum,
+    MileageGrid, PsdEstimate, RandomFunctionField, RandomPhaseField, Spacing, SpectralModel, Spectrum,
     TrackComponent, TrackIrregularity, WavelengthBand, welch,
 };
 use stochrail_plot::{LinePlot, Series, SeriesStyle, write_line_plot};
@@ -147,12 +147,12 @@ pub fn run(args: &IrregularityArgs) -> Result<()> {
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create the output folder {}", args.out.display()))?;
     let header = format!(
-        "# stochrail irregularity: {}, wavelengths {}–{} m, {} terms per component (Δf = {:.6e} 1/m), {how}\n",
+        "# stochrail irregularity: {}, wavelengths {}–{} m, {} terms per component ({}), {how}\n",
         model.spectrum().label(),
         band.min_m(),
         band.max_m(),
         model.terms(),
-        model.df()
+        spacing_label(&model)
     );
     let taper = format!(
         "# faded in and out over {} m at each end (half cosine)\n",
@@ -194,6 +194,17 @@ pub fn run(args: &IrregularityArgs) -> Result<()> {
     }
     eprintln!("wrote {}", args.out.display());
     Ok(())
+}
+
+/// The frequency spacing in words, for the CSV headers.
+fn spacing_label(model: &SpectralModel) -> String {
+    match model.spacing() {
+        Spacing::Uniform => format!("Δf = {:.6e} 1/m", model.bin_widths()[0]),
+        Spacing::Logarithmic => format!(
+            "logarithmic, {:.4} bins per octave",
+            model.terms() as f64 / (model.band().max_m() / model.band().min_m()).log2()
+        ),
+    }
 }
 
 fn write(path: &Path, text: &str) -> Result<()> {
