@@ -74,7 +74,15 @@ impl LatticeLayout {
         }
         // For even n, r = n/2 is its own partner: cas(aΘ) with 2a h ≡ 0 has a non-zero mean square
         // defect, so it is left out.
-        (1..=(n - 1) / 2).filter(|&r| !reserved[r as usize]).collect()
+        (1..=(n - 1) / 2)
+            .filter(|&r| !reserved[r as usize])
+            .collect()
+    }
+
+    /// A lower bound on the lattice size that carries `terms` terms per component: 4 pairs per
+    /// term, 2 residues per pair, and the other coordinates' reserved multiples.
+    pub fn points_for(&self, terms: usize) -> usize {
+        2 * (4 * terms + self.others.len() * RESERVED_MULTIPLES as usize) + 1
     }
 
     /// The integer a with a·h ≡ r (mod n) for generator `h` (coprime with n).

@@ -127,6 +127,14 @@ impl RandomFunctionField {
         check_dims(dims)?;
         let capacity = Self::lattice_capacity(layout);
         let terms = terms.unwrap_or(capacity);
+        if capacity == 0 {
+            return Err(IrregularityError::Input(format!(
+                "a {}-point set carries no spectral term exactly (each term takes 4 of its {} free frequency pairs); use at least {} points",
+                layout.size(),
+                layout.free_pairs().len(),
+                layout.points_for(1)
+            )));
+        }
         if terms == 0 || terms > capacity {
             return Err(IrregularityError::Input(format!(
                 "{terms} spectral terms on a {}-point set: it carries at most {capacity} per component exactly (8 coefficients per term, {} free frequency pairs of 2); use more points or fewer terms",

@@ -272,3 +272,72 @@ fn a_taper_fades_the_ends_to_zero_and_keeps_the_middle() {
     assert_eq!(s.tapered(0.0).unwrap(), s);
     assert!(s.tapered(-1.0).is_err() && s.tapered(f64::NAN).is_err());
 }
+
+/// The field a study builds: [`RandomFunctionField::on_lattice`] on the lattice of its own 2-D
+/// point set, 36 logarithmically spaced terms per component. Its ensemble is exactly second order
+/// (`lattice_exactness.rs`), so its mean periodogram is the field's expected one and nothing
+/// statistical is left: the field's variance sits on one line per logarithmic bin (ratio 1.14), and
+/// an octave whose edge cuts a bin cannot match the continuous target better than that bin's
+/// power. The comparison is therefore made over octaves of whole bins (5 bins, 0.96 octave), whose
+/// target is ∫ S df over exactly those bins, with the Welch estimate of one Hann segment over a
+/// 4096 m sample (resolution 1/4096 1/m, so every line is at least two bins inside its octave's
+/// edges). Allowance 0.5 %: the Hann window's sidelobes and its bias on the curved spectrum (1e-4
+/// measured).
+#[test]
+fn lattice_field_on_its_point_set_matches_the_target() {
+    const LONG: f64 = 4096.0;
+    let spectrum = Spectrum::builtin("german-low").unwrap();
+    let band = spectrum.default_band().unwrap();
+    let u = Distribution::Uniform { lo: 0.0, hi: 1.0 };
+    let set = representative_points(&[u, u], POINTS, &PointSetOptions::default()).unwrap();
+    let layout = stochrail_irregularity::LatticeLayout::new(
+        set.lattice_size,
+        set.generating_vector.clone(),
+        vec![],
+    )
+    .unwrap();
+    let field = RandomFunctionField::on_lattice(spectrum, band, &layout, None).unwrap();
+    let long = MileageGrid::new(0.0, LONG, STEP).unwrap();
+    let samples: Vec<TrackIrregularity> = (0..set.len())
+        .map(|q| field.sample(set.point(q), &long).unwrap())
+        .collect();
+    let model = field.model();
+    let terms = model.terms();
+    let ratio = (band.f_max() / band.f_min()).powf(1.0 / terms as f64);
+    let edge = |k: usize| band.f_min() * ratio.powi(k as i32);
+    let segment = (LONG / STEP) as usize;
+    let mut worst: f64 = 0.0;
+    for c in TrackComponent::ALL {
+        let each: Vec<PsdEstimate> = samples
+            .iter()
+            .map(|s| welch(s.component(c), STEP, segment).unwrap())
+            .collect();
+        let psd = ensemble_mean(&each, &set.probability).unwrap();
+        for first in (0..terms).step_by(5) {
+            let last = (first + 5).min(terms);
+            let (lo, hi) = (edge(first), edge(last));
+            let target: f64 = model.amplitudes(c)[first..last].iter().map(|a| a * a).sum();
+            let estimate: f64 = psd
+                .frequency
+                .iter()
+                .zip(&psd.density)
+                .filter(|&(&f, _)| f >= lo && f < hi)
+                .map(|(_, s)| s * psd.bin_width())
+                .sum();
+            let e = estimate / target - 1.0;
+            eprintln!(
+                "lattice 2-D {c:>16} bins {first:>2}–{last:>2}, {lo:.5}–{hi:.5} 1/m: error {e:+.4}"
+            );
+            assert!(
+                e.abs() < 0.005,
+                "{c} {lo:.5}–{hi:.5}: error {e:+.4} beyond ±0.005"
+            );
+            worst = worst.max(e.abs());
+        }
+        // And the bins' power against the continuous target over the whole band.
+        let exact = model.spectrum().band_variance(c, &band);
+        let e = model.discrete_variance(c) / exact - 1.0;
+        assert!(e.abs() < 1e-6, "{c}: Σ a_k² off ∫ S df by {e:+.2e}");
+    }
+    eprintln!("lattice 2-D worst octave error {worst:.4}");
+}

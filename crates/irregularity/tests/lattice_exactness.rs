@@ -115,7 +115,10 @@ fn check(label: &str, field_dims: usize, spectrum: &str) {
         "{label}: {capacity} terms on {POINTS} points; worst over stations: |mean|/σ {:.1e}, variance {:.1e}, correlation {:.1e}, 3 m lag covariance {:.1e}",
         e[0], e[1], e[2], e[3]
     );
-    for (v, what) in e.iter().zip(["mean", "variance", "correlation", "lag covariance"]) {
+    for (v, what) in e
+        .iter()
+        .zip(["mean", "variance", "correlation", "lag covariance"])
+    {
         assert!(*v < EXACT, "{label}: {what} off by {v:.2e} at some station");
     }
     // The field of `new`, with the terms a 200 m sample wants, on the same points.
@@ -153,5 +156,8 @@ fn more_terms_than_the_lattice_carries_are_refused() {
     let e = RandomFunctionField::on_lattice(spectrum, band, &layout, Some(capacity + 1))
         .unwrap_err()
         .to_string();
-    assert!(e.contains(&format!("at most {capacity} per component")), "{e}");
+    assert!(
+        e.contains(&format!("at most {capacity} per component")),
+        "{e}"
+    );
 }

@@ -29,6 +29,7 @@ name = "random-field"
 track = "rigid"
 speed_kmh = 300.0
 length_m = 20.0
+contact = "hertz"
 {irregularity}
 [[random]]
 parameter = "inside_distance_m"
@@ -37,7 +38,7 @@ lower = 1.350
 upper = 1.356
 {randoms}
 [points]
-count = 5
+count = 25
 [responses]
 names = ["ws1_y", "ws1_left_q"]
 "#
@@ -96,6 +97,28 @@ fn the_section_and_its_variables_are_checked() {
     // A study without the section keeps its serialisation (and so its hash).
     let plain = study("", "").unwrap();
     assert!(!toml::to_string(&plain).unwrap().contains("irregularity"));
+}
+
+/// The field's harmonics must fit the lattice (8 coefficients per term, and room for the inside
+/// distance's low multiples): a 5-point set carries none and is refused with the count it needs.
+#[test]
+fn a_point_set_too_small_for_the_field_is_refused_with_the_count_it_needs() {
+    let text = study(SECTION, THETAS).unwrap();
+    let mut small = text.clone();
+    small.points.count = 5;
+    let e = RandomIrregularity::from_study(&small).unwrap_err();
+    assert!(
+        e.contains("a 5-point set carries no spectral term exactly"),
+        "{e}"
+    );
+    assert!(e.contains("use at least 17 points"), "{e}");
+    let mut many = text;
+    many.irregularity.as_mut().unwrap().terms = Some(3);
+    let e = RandomIrregularity::from_study(&many).unwrap_err();
+    assert!(
+        e.contains("3 spectral terms on a 25-point set: it carries at most 2 per component"),
+        "{e}"
+    );
 }
 
 #[test]

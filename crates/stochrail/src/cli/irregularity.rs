@@ -14,9 +14,10 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use stochrail_io::atomic::write_atomically;
 use stochrail_irregularity::{
-    MileageGrid, PsdEstimate, RandomFunctionField, RandomPhaseField, Spacing, SpectralModel, Spectrum,
-    TrackComponent, TrackIrregularity, WavelengthBand, welch,
+    LatticeLayout, MileageGrid, PsdEstimate, RandomFunctionField, RandomPhaseField, Spacing,
+    SpectralModel, Spectrum, TrackComponent, TrackIrregularity, WavelengthBand, welch,
 };
+use stochrail_pdem::lattice::best_korobov_lattice;
 use stochrail_plot::{LinePlot, Series, SeriesStyle, write_line_plot};
 
 /// The most terms × points of one sample (about a minute of one core).
@@ -50,8 +51,10 @@ pub struct IrregularityArgs {
     /// Seed of a random-phase sample (Monte Carlo).
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Spectral terms per component [default: enough that the sample does not repeat within its
-    /// length, (f_max − f_min)·length, at least 64], at most 100000.
+    /// Spectral terms per component. With `--seed`: uniformly spaced [default: enough that the
+    /// sample does not repeat within its length, (f_max − f_min)·length, at least 64], at most
+    /// 100000. With `--point`: logarithmically spaced [default and most: what the `--points`
+    /// lattice carries exactly, ⌊(N − 1)/8⌋].
     #[arg(long, value_parser = super::at_least_one)]
     pub terms: Option<usize>,
     /// Fade the written irregularities in over the first and out over the last TAPER m (half
@@ -65,6 +68,11 @@ pub struct IrregularityArgs {
     /// Also draw psd_<component>.png and irregularities.png.
     #[arg(long)]
     pub plot: bool,
+    /// Size of the lattice the field of `--point` is built for: the `[points] count` of a study
+    /// whose only random parameters are the field's θ's (the field's harmonics are chosen so that
+    /// this lattice reproduces its covariance exactly; at most ⌊(N − 1)/8⌋ terms)
+    #[arg(long, default_value_t = 300, value_parser = clap::value_parser!(u64).range(3..=100_000))]
+    pub points: u64,
 }
 
 fn parse_band(s: &str) -> Result<WavelengthBand, String> {
@@ -104,10 +112,16 @@ pub fn run(args: &IrregularityArgs) -> Result<()> {
     };
     let grid = MileageGrid::new(args.start, args.length, args.step)
         .context("--start, --length, --step")?;
-    let terms = args
-        .terms
-        .unwrap_or_else(|| SpectralModel::terms_for_length(&band, args.length));
+    let uniform_terms = || {
+        args.terms
+            .unwrap_or_else(|| SpectralModel::terms_for_length(&band, args.length))
+    };
     // Each point sums every term of four components: bounded before any work is done.
+    let terms = if args.point.is_some() {
+        args.terms.unwrap_or(0)
+    } else {
+        uniform_terms()
+    };
     if (terms as f64) * (grid.len() as f64) > MAX_TERM_POINTS {
         bail!(
             "--terms {terms} over {} points (--length / --step): {:.1e} term evaluations per component, at most {MAX_TERM_POINTS:.0e}",
@@ -115,24 +129,31 @@ pub fn run(args: &IrregularityArgs) -> Result<()> {
             terms as f64 * grid.len() as f64
         );
     }
-    let model = SpectralModel::new(spectrum, band, terms).context("--band, --terms")?;
-    let (sample, how) = match (&args.point, args.seed) {
+    let (sample, how, model) = match (&args.point, args.seed) {
         (Some(Point(theta)), _) => {
-            let field = RandomFunctionField::new(model.clone(), theta.len())?;
+            let dims = theta.len() as u64;
+            let n = args.points as usize;
+            let vector = best_korobov_lattice(n, dims as usize).vector;
+            let layout = LatticeLayout::new(n, vector, vec![]).context("--points")?;
+            let field = RandomFunctionField::on_lattice(spectrum, band, &layout, args.terms)
+                .context("--terms, --points")?;
             let s = field.sample(theta, &grid).context("--point, --step")?;
             let t: Vec<String> = theta.iter().map(|v| v.to_string()).collect();
             (
                 s,
                 format!(
-                    "random-function field (Liu, Liu & Peng 2016) at θ = ({})",
+                    "random-function field (Liu, Liu & Peng 2016) on the {n}-point lattice at θ = ({})",
                     t.join(", ")
                 ),
+                field.model().clone(),
             )
         }
         (None, Some(seed)) => {
+            let model =
+                SpectralModel::new(spectrum, band, uniform_terms()).context("--band, --terms")?;
             let field = RandomPhaseField::new(model.clone());
             let s = field.sample(seed, &grid).context("--step")?;
-            (s, format!("random phases, seed {seed}"))
+            (s, format!("random phases, seed {seed}"), model)
         }
         (None, None) => bail!("give --point T1,T2 or --seed N"),
     };
