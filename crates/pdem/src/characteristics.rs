@@ -19,7 +19,9 @@
 //! - **Several random parameters.** Each point's cell is taken as a cube in the standardised
 //!   parameters (side from the distance to its nearest neighbours), X linear over it with the gradient
 //!   of a least-squares fit to the nearest points that are not in the atom; the image is replaced by
-//!   the uniform interval of the same mean and variance, `X_q ± |∇X|·ℓ/2`.
+//!   the uniform interval of the same mean and variance, `X_q ± |∇X|·ℓ/2`; the intervals' centres are
+//!   then drawn towards the mean so that the density keeps the points' variance (the intervals
+//!   would add theirs on top of it; see `keep_point_variance`).
 //!
 //! Points in the atom (see [`crate::atom`]) carry their probability to the atom, never to the
 //! density.
@@ -275,6 +277,7 @@ fn station(
                 let w = gradient_norm(x, q, &near[q], atom).map_or(0.0, |g| 0.5 * g * side[q]);
                 pieces.push((xq - w, xq + w, pq));
             }
+            keep_point_variance(&mut pieces);
         }
     }
     let continuous: f64 = pieces.iter().map(|p| p.2).sum();
@@ -300,6 +303,48 @@ fn station(
             ..MassBalance::default()
         },
     })
+}
+
+/// Makes the intervals' mixture keep the points' mean and variance. The points are a quadrature of
+/// the response's distribution: their weighted variance V estimates its variance without bias,
+/// and spreading each point over its interval (variance w²/3) adds the mean within-interval
+/// variance W on top, so the mixture's variance was V + W. Where the response varies faster in
+/// θ than the points resolve (a random irregularity field of many harmonics), the fitted
+/// gradients are large and W was 15–20 % of V: the density's standard deviation 8.5 % above the
+/// points' and Monte Carlo's. As in variance-corrected kernel estimates (Jones 1991), the centres
+/// are drawn towards the mean by c = √(1 − W/V), so that c²V + W = V; where W ≥ V the centres
+/// meet at the mean and the widths are scaled by √(V/W) instead. The mean is unchanged, and every
+/// centre stays between its point and the mean, so within the points' range.
+fn keep_point_variance(pieces: &mut [(f64, f64, f64)]) {
+    let p: f64 = pieces.iter().map(|c| c.2).sum();
+    if !(p > 0.0) {
+        return;
+    }
+    let centre = |c: &(f64, f64, f64)| 0.5 * (c.0 + c.1);
+    let mean = pieces.iter().map(|c| c.2 * centre(c)).sum::<f64>() / p;
+    let v = pieces
+        .iter()
+        .map(|c| c.2 * (centre(c) - mean).powi(2))
+        .sum::<f64>()
+        / p;
+    let w = pieces
+        .iter()
+        .map(|c| c.2 * (0.5 * (c.1 - c.0)).powi(2) / 3.0)
+        .sum::<f64>()
+        / p;
+    if !(w > 0.0 && v.is_finite() && w.is_finite()) {
+        return;
+    }
+    let (shrink, scale) = if w < v {
+        ((1.0 - w / v).sqrt(), 1.0)
+    } else {
+        (0.0, (v / w).sqrt())
+    };
+    for c in pieces.iter_mut() {
+        let (m, h) = (centre(c), 0.5 * (c.1 - c.0) * scale);
+        let m = mean + shrink * (m - mean);
+        (c.0, c.1) = (m - h, m + h);
+    }
 }
 
 /// |∇X| at point q from a least-squares fit to its nearest neighbours outside the atom, or `None`
