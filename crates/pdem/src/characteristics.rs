@@ -317,7 +317,7 @@ fn station(
 /// centre stays between its point and the mean, so within the points' range.
 fn keep_point_variance(pieces: &mut [(f64, f64, f64)]) {
     let p: f64 = pieces.iter().map(|c| c.2).sum();
-    if !(p > 0.0) {
+    if p.is_nan() || p <= 0.0 {
         return;
     }
     let centre = |c: &(f64, f64, f64)| 0.5 * (c.0 + c.1);

@@ -504,6 +504,17 @@ pub enum StudyError {
     /// Random track irregularities.
     #[error(transparent)]
     Irregularity(#[from] stochrail_irregularity::IrregularityError),
+    /// `--points` on a study with a random irregularity field, whose harmonics are chosen for the
+    /// file's `[points] count`.
+    #[error(
+        "{points} points: the random irregularity field's harmonics are chosen for the lattice of [points] count = {count} (so that its points reproduce the field exactly), and another count would break that; change count in the study file instead"
+    )]
+    PointsOverrideWithIrregularity {
+        /// The `--points` asked for.
+        points: usize,
+        /// The file's count.
+        count: usize,
+    },
 }
 
 impl StudyError {

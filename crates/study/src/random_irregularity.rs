@@ -132,6 +132,21 @@ impl RandomIrregularity {
                 "points.method = \"gf\": the random field's harmonics are chosen for the lattice of the point set, and gf moves the points off it; use glp or inverse-cdf".to_string(),
             );
         }
+        // GLP points of a non-uniform parameter carry its density as their probabilities (eqs.
+        // 13–14); unequal probabilities weight the field's harmonics unequally over the lattice,
+        // and it no longer reproduces the field's covariance. Inverse-CDF points keep them equal.
+        if study.points.method == PointMethod::Glp
+            && let Some((k, p)) = study
+                .random
+                .iter()
+                .enumerate()
+                .find(|(_, p)| p.distribution != DistributionKind::Uniform)
+        {
+            return Err(format!(
+                "random[{k}] ({}): a {} parameter gives GLP points unequal probabilities, under which the random field's points no longer reproduce its covariance; use [points] method = \"inverse-cdf\" (equal probabilities) or a uniform distribution",
+                p.parameter, p.distribution
+            ));
+        }
         // The lattice the study's points are built on: the field's harmonics are chosen so that
         // its points reproduce the field's covariance exactly (RandomFunctionField::on_lattice).
         let n = study.points.count;

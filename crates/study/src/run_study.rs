@@ -189,6 +189,17 @@ fn run_in_pool(study: &StudyFile, options: &RunOptions) -> Result<StudyOutcome, 
     {
         return Err(StudyError::NoPdemSamples { dir: dir.clone() });
     }
+    if let Sampling::Pdem {
+        points: Some(points),
+    } = options.sampling
+        && study.irregularity.is_some()
+        && points != study.points.count
+    {
+        return Err(StudyError::PointsOverrideWithIrregularity {
+            points,
+            count: study.points.count,
+        });
+    }
     let method = options.sampling.method(study);
     let planned = plan(study, method)?;
     // Before any work: the response filter must lie below every sample's Nyquist frequency

@@ -121,6 +121,44 @@ fn a_point_set_too_small_for_the_field_is_refused_with_the_count_it_needs() {
     );
 }
 
+/// GLP points of a non-uniform parameter carry its density as their probabilities, which breaks
+/// the field's exactness on the lattice: refused with the remedy; inverse-CDF points are accepted.
+#[test]
+fn glp_points_with_a_normal_inside_distance_are_refused_and_inverse_cdf_accepted() {
+    let mut s = study(SECTION, THETAS).unwrap();
+    s.random[0].distribution = stochrail_study::choices::DistributionKind::TruncatedNormal;
+    s.random[0].mean = Some(1.353);
+    s.random[0].std = Some(0.001);
+    let e = RandomIrregularity::from_study(&s).unwrap_err();
+    assert!(
+        e.contains("random[0] (inside_distance_m): a truncated_normal parameter gives GLP points unequal probabilities"),
+        "{e}"
+    );
+    assert!(e.contains("method = \"inverse-cdf\""), "{e}");
+    s.points.method = stochrail_pdem::PointMethod::InverseCdf;
+    assert!(RandomIrregularity::from_study(&s).unwrap().is_some());
+}
+
+/// `--points` would build the point set on another lattice than the field's harmonics are chosen
+/// for: refused before any sample runs.
+#[test]
+fn a_points_override_on_a_study_with_the_field_is_refused_before_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = study(SECTION, THETAS).unwrap();
+    let e = run_study(
+        &s,
+        &RunOptions {
+            out: dir.path().join("out"),
+            sampling: stochrail_study::Sampling::Pdem { points: Some(10) },
+            ..RunOptions::default()
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("10 points: the random irregularity field's harmonics are chosen for the lattice of [points] count = 25"), "{e}");
+    assert!(!dir.path().join("out").exists());
+}
+
 #[test]
 fn each_sample_gets_its_own_irregularities_faded_in_from_ideal_track() {
     let s = study(SECTION, THETAS).unwrap();
