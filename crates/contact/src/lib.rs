@@ -49,6 +49,6 @@ pub use placement::{PlacedRail, PlacedWheel};
 pub use side::{ParseSideError, Side};
 pub use wheel_contact::{
     ContactModel, ContactWorkspace, NormalModel, PatchForce, WheelContact, WheelsetMotion,
-    evaluate_wheel,
+    evaluate_wheel, evaluate_wheel_completing,
 };
 pub use wheelset_geometry::{GeometrySolution, TrackSetup, WheelsetGeometry, Workspace};

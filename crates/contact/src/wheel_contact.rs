@@ -232,6 +232,45 @@ pub fn evaluate_wheel(
     ws: &mut ContactWorkspace,
     out: &mut WheelContact,
 ) -> Result<(), ContactError> {
+    search_wheel(wheel, rails, motion, model, ws, out)?;
+    patch_forces(wheel, rails, motion, model, ws, out)
+}
+
+/// [`evaluate_wheel`] for rails whose velocity and slope along the track (the only properties
+/// the search does not read) are costly and needed only where a patch lies: after the search,
+/// `complete(k, &mut rails[k])` is called once for every rail k that has a patch (in increasing
+/// k), then the patches' forces are computed. With `complete` setting what it would have set
+/// before the call, the result is the same bits as [`evaluate_wheel`]'s.
+pub fn evaluate_wheel_completing(
+    wheel: &PlacedWheel,
+    rails: &mut [PlacedRail],
+    motion: &WheelsetMotion,
+    model: &ContactModel,
+    ws: &mut ContactWorkspace,
+    out: &mut WheelContact,
+    mut complete: impl FnMut(usize, &mut PlacedRail),
+) -> Result<(), ContactError> {
+    search_wheel(wheel, rails, motion, model, ws, out)?;
+    // The patches are ordered by rail.
+    let mut last = None;
+    for g in &ws.geometry {
+        if last != Some(g.rail) {
+            complete(g.rail, &mut rails[g.rail]);
+            last = Some(g.rail);
+        }
+    }
+    patch_forces(wheel, rails, motion, model, ws, out)
+}
+
+/// The search step of [`evaluate_wheel`]: `out` cleared and sized, the patches' geometry in `ws`.
+fn search_wheel(
+    wheel: &PlacedWheel,
+    rails: &[PlacedRail],
+    motion: &WheelsetMotion,
+    model: &ContactModel,
+    ws: &mut ContactWorkspace,
+    out: &mut WheelContact,
+) -> Result<(), ContactError> {
     if !(motion.speed.is_finite() && motion.speed > 0.0) {
         return Err(ContactError::Input(format!(
             "reference speed {} m/s: expected > 0 (creepages are relative to it)",
@@ -251,6 +290,18 @@ pub fn evaluate_wheel(
         &mut ws.search,
         &mut ws.geometry,
     );
+    Ok(())
+}
+
+/// The force step of [`evaluate_wheel`]: every patch of `ws` (from [`search_wheel`]) into `out`.
+fn patch_forces(
+    wheel: &PlacedWheel,
+    rails: &[PlacedRail],
+    motion: &WheelsetMotion,
+    model: &ContactModel,
+    ws: &mut ContactWorkspace,
+    out: &mut WheelContact,
+) -> Result<(), ContactError> {
     let s = wheel.side.sign();
     let centre = [0.0, motion.pose.y, motion.pose.z];
     for k in 0..ws.geometry.len() {

@@ -158,6 +158,9 @@ pub struct RailBasis {
     rows: [usize; 10],
     /// The interpolation at the point.
     ip: Option<PointInterpolation>,
+    /// Offsets (dy, dz) from the axis of the point whose motion was last taken (the coupled
+    /// system's record, for the velocity it computes later).
+    pub(crate) at: (f64, f64),
 }
 
 /// Displacement, velocity and slope along the track of a rail point (track frame, m, m/s, m/m).
@@ -177,32 +180,59 @@ fn sum4(w: &[f64; 4], d: &[f64]) -> f64 {
     w[0] * d[0] + w[1] * d[1] + w[2] * d[2] + w[3] * d[3]
 }
 
-/// The four dot products of two f32 rows with `p` and `pdot` in one pass, four lanes each (so
-/// it vectorises and reads `p`, `pdot` once for both rows).
-fn dot_pair(rows: [&[f32]; 2], p: &[f64], pdot: &[f64]) -> [f64; 4] {
-    let n = p.len();
-    let (r0, r1) = (&rows[0][..n], &rows[1][..n]);
-    let mut acc = [[0.0f64; 4]; 4];
-    let n4 = n - n % 4;
-    for k in (0..n4).step_by(4) {
-        for lane in 0..4 {
-            let i = k + lane;
-            let (a, b) = (f64::from(r0[i]), f64::from(r1[i]));
-            acc[0][lane] += a * p[i];
-            acc[1][lane] += a * pdot[i];
-            acc[2][lane] += b * p[i];
-            acc[3][lane] += b * pdot[i];
+/// The dot products of `K` f32 rows with `x` in one pass over `x`, four lanes per row: lane l of
+/// row k sums the modes i ≡ l (mod 4) in order, the lanes are combined as (l0 + l1) + (l2 + l3)
+/// and the tail (n mod 4) is added after. The result of a row depends only on that row and `x`,
+/// not on K or on the other rows, so any grouping of the rows gives the same bits.
+#[inline(always)]
+fn dot_rows<const K: usize>(rows: [&[f32]; K], x: &[f64]) -> [f64; K] {
+    let n = x.len();
+    let rows = rows.map(|r| r[..n].as_chunks::<4>());
+    let (xc, xt) = x.as_chunks::<4>();
+    let mut acc = [[0.0f64; 4]; K];
+    for (i, xv) in xc.iter().enumerate() {
+        for (a, (rc, _)) in acc.iter_mut().zip(&rows) {
+            let r = &rc[i];
+            for lane in 0..4 {
+                a[lane] += f64::from(r[lane]) * xv[lane];
+            }
         }
     }
     let mut sum = acc.map(|a| (a[0] + a[1]) + (a[2] + a[3]));
-    for i in n4..n {
-        let (a, b) = (f64::from(r0[i]), f64::from(r1[i]));
-        sum[0] += a * p[i];
-        sum[1] += a * pdot[i];
-        sum[2] += b * p[i];
-        sum[3] += b * pdot[i];
+    for (s, (_, rt)) in sum.iter_mut().zip(&rows) {
+        for (&r, &xv) in rt.iter().zip(xt) {
+            *s += f64::from(r) * xv;
+        }
     }
     sum
+}
+
+/// The 10 dot products of the element's rows with `x` (five rows per pass over `x`).
+fn dot10(rows: &[&[f32]; 10], x: &[f64]) -> [f64; 10] {
+    let a = dot_rows([rows[0], rows[1], rows[2], rows[3], rows[4]], x);
+    let b = dot_rows([rows[5], rows[6], rows[7], rows[8], rows[9]], x);
+    [a[0], a[1], a[2], a[3], a[4], b[0], b[1], b[2], b[3], b[4]]
+}
+
+/// The rail point's motion from the 10 nodal values `d` (rows · p) and `dv` (rows · ṗ).
+fn point_motion(
+    ip: &PointInterpolation,
+    dy: f64,
+    dz: f64,
+    d: &[f64; 10],
+    dv: &[f64; 10],
+) -> RailPointMotion {
+    let point = |lat: &[f64; 4], ver: &[f64; 4], tw: &[f64; 2], d: &[f64; 10]| {
+        let t = tw[0] * d[8] + tw[1] * d[9];
+        [sum4(lat, &d[0..4]) - dz * t, sum4(ver, &d[4..8]) + dy * t]
+    };
+    RailPointMotion {
+        displacement: point(&ip.lateral, &ip.vertical, &ip.twist, d),
+        velocity: point(&ip.lateral, &ip.vertical, &ip.twist, dv),
+        slope: point(&ip.lateral_slope, &ip.vertical_slope, &ip.twist_slope, d),
+        longitudinal: -dy * sum4(&ip.lateral_rotation, &d[0..4])
+            - dz * sum4(&ip.vertical_rotation, &d[4..8]),
+    }
 }
 
 impl RailBasis {
@@ -222,10 +252,18 @@ impl RailBasis {
         self.valid = true;
     }
 
-    fn row<'a>(&self, flex: &'a FlexibleTrack, j: usize) -> &'a [f32] {
+    /// The element's 10 rows of the component's single-precision mode shapes, each of length m
+    /// (the component's mode count).
+    fn rows<'a>(&self, flex: &'a FlexibleTrack) -> [&'a [f32]; 10] {
         let m = flex.model.components[self.component].modes();
-        let d = self.rows[j];
-        &flex.shapes32[self.component][d * m..(d + 1) * m]
+        let shapes = &flex.shapes32[self.component];
+        self.rows.map(|d| &shapes[d * m..(d + 1) * m])
+    }
+
+    /// The component's slice of the modal vector `x` (all modes of the model).
+    fn local<'a>(&self, flex: &FlexibleTrack, x: &'a [f64]) -> &'a [f64] {
+        let m = flex.model.components[self.component].modes();
+        &x[self.offset..self.offset + m]
     }
 
     /// Motion of the point at (dy, dz) from the axis for modal coordinates `p` and velocities
@@ -241,27 +279,58 @@ impl RailBasis {
         let Some(ip) = &self.ip else {
             return RailPointMotion::default();
         };
-        let m = flex.model.components[self.component].modes();
-        let (p, pdot) = (
-            &p[self.offset..self.offset + m],
-            &pdot[self.offset..self.offset + m],
-        );
-        let (mut d, mut dv) = ([0.0; 10], [0.0; 10]);
-        for j in (0..10).step_by(2) {
-            let [a, av, b, bv] = dot_pair([self.row(flex, j), self.row(flex, j + 1)], p, pdot);
-            (d[j], dv[j], d[j + 1], dv[j + 1]) = (a, av, b, bv);
-        }
-        let point = |lat: &[f64; 4], ver: &[f64; 4], tw: &[f64; 2], d: &[f64; 10]| {
-            let t = tw[0] * d[8] + tw[1] * d[9];
-            [sum4(lat, &d[0..4]) - dz * t, sum4(ver, &d[4..8]) + dy * t]
+        let rows = self.rows(flex);
+        let d = dot10(&rows, self.local(flex, p));
+        let dv = dot10(&rows, self.local(flex, pdot));
+        point_motion(ip, dy, dz, &d, &dv)
+    }
+
+    /// [`Self::motion`] without the velocity (left zero): the 10 dot products with `p` only,
+    /// half the work. The displacement, slope and longitudinal motion are the same bits as
+    /// `motion`'s; [`Self::velocity`] gives the rest where it is needed.
+    pub fn displacement(
+        &self,
+        flex: &FlexibleTrack,
+        dy: f64,
+        dz: f64,
+        p: &[f64],
+    ) -> RailPointMotion {
+        let Some(ip) = &self.ip else {
+            return RailPointMotion::default();
         };
-        RailPointMotion {
-            displacement: point(&ip.lateral, &ip.vertical, &ip.twist, &d),
-            velocity: point(&ip.lateral, &ip.vertical, &ip.twist, &dv),
-            slope: point(&ip.lateral_slope, &ip.vertical_slope, &ip.twist_slope, &d),
-            longitudinal: -dy * sum4(&ip.lateral_rotation, &d[0..4])
-                - dz * sum4(&ip.vertical_rotation, &d[4..8]),
+        let d = dot10(&self.rows(flex), self.local(flex, p));
+        let mut motion = point_motion(ip, dy, dz, &d, &[0.0; 10]);
+        motion.velocity = [0.0; 2];
+        motion
+    }
+
+    /// The velocity of the point at (dy, dz) (track y, z) for modal velocities `pdot`: the same
+    /// bits as `motion(…).velocity`.
+    pub fn velocity(&self, flex: &FlexibleTrack, dy: f64, dz: f64, pdot: &[f64]) -> [f64; 2] {
+        let Some(ip) = &self.ip else {
+            return [0.0; 2];
+        };
+        let dv = dot10(&self.rows(flex), self.local(flex, pdot));
+        point_motion(ip, dy, dz, &dv, &dv).displacement
+    }
+
+    /// The 10 coefficients of the element's rows in the generalised forces of `force` (track x,
+    /// y, z; on the rail) at (dy, dz): F_y, F_z on (v − dz φ, w + dy φ), F_x on the
+    /// cross-section's rotation. Zero where the basis is not valid.
+    pub fn force_coefficients(&self, dy: f64, dz: f64, force: [f64; 3]) -> [f64; 10] {
+        let Some(ip) = &self.ip else {
+            return [0.0; 10];
+        };
+        let [fx, fy, fz] = force;
+        let mut c = [0.0; 10];
+        for j in 0..4 {
+            c[j] = fy * ip.lateral[j] - fx * dy * ip.lateral_rotation[j];
+            c[4 + j] = fz * ip.vertical[j] - fx * dz * ip.vertical_rotation[j];
         }
+        let torque = dy * fz - dz * fy;
+        c[8] = torque * ip.twist[0];
+        c[9] = torque * ip.twist[1];
+        c
     }
 
     /// Adds the generalised forces of `force` (track x, y, z; on the rail) at (dy, dz).
@@ -273,18 +342,10 @@ impl RailBasis {
         force: [f64; 3],
         modal_force: &mut [f64],
     ) {
-        let Some(ip) = &self.ip else {
+        if self.ip.is_none() {
             return;
-        };
-        let [fx, fy, fz] = force;
-        let mut c = [0.0; 10];
-        for j in 0..4 {
-            c[j] = fy * ip.lateral[j] - fx * dy * ip.lateral_rotation[j];
-            c[4 + j] = fz * ip.vertical[j] - fx * dz * ip.vertical_rotation[j];
         }
-        let torque = dy * fz - dz * fy;
-        c[8] = torque * ip.twist[0];
-        c[9] = torque * ip.twist[1];
+        let c = self.force_coefficients(dy, dz, force);
         self.add_rows(flex, &c, modal_force);
     }
 
@@ -315,24 +376,27 @@ impl RailBasis {
         self.add_rows(flex, &c, modal_force);
     }
 
-    /// modal_force += Σ_j c_j · (row j of the mode shapes).
-    fn add_rows(&self, flex: &FlexibleTrack, c: &[f64; 10], modal_force: &mut [f64]) {
+    /// modal_force += Σ_j c_j · (row j of the mode shapes), in one pass over the modes: each
+    /// mode gets ((f + Σ_{j<4}) + Σ_{4≤j<8}) + Σ_{j≥8}, each partial sum from left to right.
+    /// Nothing where the basis is not valid.
+    pub fn add_rows(&self, flex: &FlexibleTrack, c: &[f64; 10], modal_force: &mut [f64]) {
+        if self.ip.is_none() {
+            return;
+        }
         let m = flex.model.components[self.component].modes();
         let f = &mut modal_force[self.offset..self.offset + m];
-        // Rows four (then two) at a time: three passes over f, each vectorisable.
-        for first in [0, 4] {
-            let r: [&[f32]; 4] = std::array::from_fn(|j| &self.row(flex, first + j)[..m]);
-            let w = [c[first], c[first + 1], c[first + 2], c[first + 3]];
-            for (i, fr) in f.iter_mut().enumerate() {
-                *fr += w[0] * f64::from(r[0][i])
-                    + w[1] * f64::from(r[1][i])
-                    + w[2] * f64::from(r[2][i])
-                    + w[3] * f64::from(r[3][i]);
-            }
-        }
-        let (r8, r9) = (&self.row(flex, 8)[..m], &self.row(flex, 9)[..m]);
+        let [r0, r1, r2, r3, r4, r5, r6, r7, r8, r9] = self.rows(flex);
         for (i, fr) in f.iter_mut().enumerate() {
-            *fr += c[8] * f64::from(r8[i]) + c[9] * f64::from(r9[i]);
+            let a = c[0] * f64::from(r0[i])
+                + c[1] * f64::from(r1[i])
+                + c[2] * f64::from(r2[i])
+                + c[3] * f64::from(r3[i]);
+            let b = c[4] * f64::from(r4[i])
+                + c[5] * f64::from(r5[i])
+                + c[6] * f64::from(r6[i])
+                + c[7] * f64::from(r7[i]);
+            let t = c[8] * f64::from(r8[i]) + c[9] * f64::from(r9[i]);
+            *fr = ((*fr + a) + b) + t;
         }
     }
 }

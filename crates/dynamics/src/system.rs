@@ -4,7 +4,7 @@
 
 use stochrail_contact::{
     ContactModel, ContactWorkspace, PlacedRail, PlacedWheel, Side, WheelContact, WheelsetMotion,
-    WheelsetPose, evaluate_wheel,
+    WheelsetPose, evaluate_wheel, evaluate_wheel_completing,
 };
 
 use stochrail_profile::{DEFAULT_STEP, Profile};
@@ -252,12 +252,16 @@ impl CoupledSystem {
             (last_y, &mut basis),
             buf,
             slots,
+            true,
         );
         buf
     }
 
     /// [`Self::placed_rails`] on flexible track, keeping the modes evaluated at each rail point in
     /// `basis` for the generalised forces after the contact (the hot path reuses its buffers).
+    /// Without `with_velocity` the rails' velocities are left for [`Self::complete_rail`] (the
+    /// hot path computes them only for the rails with a patch: half the modal work of a rail
+    /// point, and the only part the search does not need).
     #[allow(clippy::too_many_arguments)]
     fn flexible_rails(
         &self,
@@ -268,6 +272,7 @@ impl CoupledSystem {
         (last_y, basis): (&[f64], &mut Vec<RailBasis>),
         buf: &mut Vec<PlacedRail>,
         slots: &mut Vec<usize>,
+        with_velocity: bool,
     ) {
         match &self.track {
             Track::Plain(t) => {
@@ -297,11 +302,26 @@ impl CoupledSystem {
                 .copied()
                 .filter(|y| y.is_finite())
                 .unwrap_or(axis);
-            let motion = b.motion(flex, y - axis, line.section.axis_below_top, p, pdot);
+            let (dy, dz) = (y - axis, line.section.axis_below_top);
+            let motion = if with_velocity {
+                b.motion(flex, dy, dz, p, pdot)
+            } else {
+                b.displacement(flex, dy, dz, p)
+            };
+            b.at = (dy, dz);
             rail.u_offset += rail.side.sign() * motion.displacement[0];
             rail.z_offset += motion.displacement[1];
             rail.velocity = motion.velocity;
             rail.slope = motion.slope;
+        }
+    }
+
+    /// The velocity of a rail placed by [`Self::flexible_rails`] without it, at the same point
+    /// (the same bits as with it).
+    fn complete_rail(flex: &FlexibleTrack, basis: &RailBasis, pdot: &[f64], rail: &mut PlacedRail) {
+        if basis.valid {
+            let (dy, dz) = basis.at;
+            rail.velocity = basis.velocity(flex, dy, dz, pdot);
         }
     }
 
@@ -359,37 +379,50 @@ impl CoupledSystem {
                 out.deviation[i][side] = dev;
                 let motion = self.wheel_motion(q, v, i, &dev);
                 let contact = &mut out.wheels[i][side];
-                let rails = match &self.flexible {
-                    None => self.track.rails(
-                        side,
-                        mileage,
-                        &mut out.rails[i][side],
-                        &mut out.rail_slots[i][side],
-                    ),
+                match &self.flexible {
+                    None => {
+                        let rails = self.track.rails(
+                            side,
+                            mileage,
+                            &mut out.rails[i][side],
+                            &mut out.rail_slots[i][side],
+                        );
+                        evaluate_wheel(
+                            &self.wheels[i][side],
+                            rails,
+                            &motion,
+                            &self.contact,
+                            &mut out.contact_ws,
+                            contact,
+                        )?;
+                    }
                     Some(flex) => {
+                        let pdot = &v[nv..];
                         self.flexible_rails(
                             flex,
                             side,
                             mileage,
-                            (&q[nv..], &v[nv..]),
+                            (&q[nv..], pdot),
                             (
                                 &out.flex.last_contact_y[i][side],
                                 &mut out.flex.basis[i][side],
                             ),
                             &mut out.rails[i][side],
                             &mut out.rail_slots[i][side],
+                            false,
                         );
-                        &out.rails[i][side]
+                        let basis = &out.flex.basis[i][side];
+                        evaluate_wheel_completing(
+                            &self.wheels[i][side],
+                            &mut out.rails[i][side],
+                            &motion,
+                            &self.contact,
+                            &mut out.contact_ws,
+                            contact,
+                            |k, rail| Self::complete_rail(flex, &basis[k], pdot, rail),
+                        )?;
                     }
-                };
-                evaluate_wheel(
-                    &self.wheels[i][side],
-                    rails,
-                    &motion,
-                    &self.contact,
-                    &mut out.contact_ws,
-                    contact,
-                )?;
+                }
                 let centre = [0.0, motion.pose.y, motion.pose.z];
                 for p in &contact.patches {
                     if p.normal_force <= 0.0 {
