@@ -136,6 +136,9 @@ pub struct FlexibleBuffers {
     /// The mode values at the rail point under each wheel, `[wheelset][side][k]` for the k-th
     /// rail present there.
     pub basis: Vec<[Vec<RailBasis>; 2]>,
+    /// Per rail point of one wheel: the summed coefficients of its element's rows in the
+    /// generalised forces of its patches (`None`: no loaded patch).
+    pub coefficients: Vec<Option<[f64; 10]>>,
 }
 
 /// How one point of a rail's axis moves with the modes: the element's 10 DOFs (their rows of
@@ -187,8 +190,12 @@ fn sum4(w: &[f64; 4], d: &[f64]) -> f64 {
 #[inline(always)]
 fn dot_rows<const K: usize>(rows: [&[f32]; K], x: &[f64]) -> [f64; K] {
     let n = x.len();
-    let rows = rows.map(|r| r[..n].as_chunks::<4>());
     let (xc, xt) = x.as_chunks::<4>();
+    // Every row cut to x's chunk count, so that the loop below needs no bounds checks.
+    let rows = rows.map(|r| {
+        let (rc, rt) = r[..n].as_chunks::<4>();
+        (&rc[..xc.len()], rt)
+    });
     let mut acc = [[0.0f64; 4]; K];
     for (i, xv) in xc.iter().enumerate() {
         for (a, (rc, _)) in acc.iter_mut().zip(&rows) {

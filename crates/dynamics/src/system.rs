@@ -165,6 +165,7 @@ impl CoupledSystem {
                         })
                         .collect(),
                     basis: (0..WHEELSETS).map(|_| [Vec::new(), Vec::new()]).collect(),
+                    coefficients: Vec::new(),
                 },
             },
             forces: self.vehicle.zero_forces(),
@@ -442,17 +443,30 @@ impl CoupledSystem {
                     f[k + 5] += m[2] + p.creep.mz * p.normal[2];
                 }
                 if let Some(flex) = &self.flexible {
-                    // The reaction on the rail, at the contact point, onto the modes.
+                    // The reaction on the rail, at the contact point, onto the modes: the
+                    // coefficients of every patch on one rail point summed, then its element's
+                    // rows added once.
                     let slots = &out.rail_slots[i][side];
+                    let basis = &out.flex.basis[i][side];
+                    let sums = &mut out.flex.coefficients;
+                    sums.clear();
+                    sums.resize(slots.len(), None);
                     for (p, k, dy, dz) in rail_points(flex, side, mileage, contact, slots) {
-                        out.flex.basis[i][side][k].add_force(
-                            flex,
+                        let c = basis[k].force_coefficients(
                             dy,
                             dz,
                             [-p.force[0], -p.force[1], -p.force[2]],
-                            &mut out.flex.modal_force,
                         );
+                        match &mut sums[k] {
+                            Some(sum) => sum.iter_mut().zip(c).for_each(|(s, c)| *s += c),
+                            None => sums[k] = Some(c),
+                        }
                         out.flex.last_contact_y[i][side][slots[k]] = p.position[1];
+                    }
+                    for (b, c) in basis.iter().zip(sums.iter()) {
+                        if let Some(c) = c {
+                            b.add_rows(flex, c, &mut out.flex.modal_force);
+                        }
                     }
                 }
             }
