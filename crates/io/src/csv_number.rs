@@ -61,6 +61,127 @@ pub fn grid_point(start: f64, step: f64, i: usize) -> f64 {
     if (r - x).abs() <= 1e-6 * step { r } else { x }
 }
 
+/// Appends `x` to `out` exactly as `write!(out, "{x:e}")` would (the shortest round-trip digits in
+/// exponent notation: `1.5e0`, `-6.07e-11`, `0e0`, `NaN`, `inf`), about three times faster: the
+/// digits come from Ryu (also the shortest round-trip digits, the closest to the value among
+/// them — the same as Rust's), rewritten into Rust's layout. The channel CSV writes millions.
+pub fn push_exponent(out: &mut String, x: f64) {
+    if !x.is_finite() {
+        out.push_str(if x.is_nan() {
+            "NaN"
+        } else if x > 0.0 {
+            "inf"
+        } else {
+            "-inf"
+        });
+        return;
+    }
+    if x.is_sign_negative() {
+        out.push('-');
+    }
+    if x == 0.0 {
+        out.push_str("0e0");
+        return;
+    }
+    let mut buffer = ryu::Buffer::new();
+    let text = buffer.format_finite(x.abs());
+    let (mantissa, exponent) = match text.split_once('e') {
+        Some((m, e)) => (m, e.parse::<i32>().unwrap_or(0)),
+        None => (text, 0),
+    };
+    // The mantissa's digits without the point; `point` digits stand before it.
+    let (int_part, frac_part) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let mut point = int_part.len() as i32;
+    let digits = int_part.bytes().chain(frac_part.bytes());
+    let mut significant = [0u8; 32];
+    let mut len = 0;
+    for d in digits {
+        if len == 0 && d == b'0' {
+            point -= 1;
+            continue;
+        }
+        if len < significant.len() {
+            significant[len] = d;
+            len += 1;
+        }
+    }
+    while len > 1 && significant[len - 1] == b'0' {
+        len -= 1;
+    }
+    let mut e = point - 1 + exponent;
+    // Ryu breaks an exact tie between two shortest candidates towards the even one, Rust's
+    // formatter upwards: where x lies exactly halfway above the digits, take the upper ones.
+    let value = significant[..len]
+        .iter()
+        .fold(0u64, |v, &d| v * 10 + u64::from(d - b'0'));
+    if halfway_above(x.abs(), value, e - (len as i32 - 1)) {
+        let mut i = len;
+        loop {
+            if i == 0 {
+                // 9…9 + 1: one digit more, a power of ten.
+                significant[0] = b'1';
+                len = 1;
+                e += 1;
+                break;
+            }
+            i -= 1;
+            if significant[i] == b'9' {
+                significant[i] = b'0';
+            } else {
+                significant[i] += 1;
+                break;
+            }
+        }
+        while len > 1 && significant[len - 1] == b'0' {
+            len -= 1;
+        }
+    }
+    out.push(char::from(significant[0]));
+    if len > 1 {
+        out.push('.');
+        for &d in &significant[1..len] {
+            out.push(char::from(d));
+        }
+    }
+    out.push('e');
+    if e < 0 {
+        out.push('-');
+    }
+    // At most three digits (|e| ≤ 324).
+    let n = e.unsigned_abs();
+    for (place, always) in [(100, false), (10, false), (1, true)] {
+        if always || n >= place {
+            out.push(char::from(b'0' + ((n / place) % 10) as u8));
+        }
+    }
+}
+
+/// Whether x (finite, > 0) equals (d + ½)·10^e exactly: with x = m·2^k (m odd), whether
+/// m·2^k = (2d + 1)·5^e·2^(e − 1), i.e. k = e − 1 and m = (2d + 1)·5^e (e ≥ 0) or
+/// m·5^(−e) = 2d + 1 (e < 0); products beyond 128 bits cannot be equal.
+fn halfway_above(x: f64, d: u64, e: i32) -> bool {
+    let bits = x.to_bits();
+    let (biased, fraction) = ((bits >> 52) as i32, bits & ((1 << 52) - 1));
+    let (mut m, mut k) = if biased == 0 {
+        (fraction, -1074)
+    } else {
+        (fraction | (1 << 52), biased - 1075)
+    };
+    let zeros = m.trailing_zeros();
+    m >>= zeros;
+    k += zeros as i32;
+    if k != e - 1 {
+        return false;
+    }
+    let odd = u128::from(2 * d + 1);
+    let five_power = |n: u32| 5u128.checked_pow(n);
+    if e >= 0 {
+        five_power(e.unsigned_abs()).and_then(|p| p.checked_mul(odd)) == Some(u128::from(m))
+    } else {
+        five_power(e.unsigned_abs()).and_then(|p| p.checked_mul(u128::from(m))) == Some(odd)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #![allow(clippy::unwrap_used)]
@@ -94,6 +215,70 @@ mod tests {
             assert_eq!(back.to_bits(), x.to_bits(), "{x}");
         }
         assert_eq!(OptNum(None).to_string(), "");
+    }
+
+    #[test]
+    fn push_exponent_writes_what_the_exponent_format_writes() {
+        let mut text = String::new();
+        let mut check = |x: f64| {
+            text.clear();
+            push_exponent(&mut text, x);
+            assert_eq!(text, format!("{x:e}"), "{:016x}", x.to_bits());
+        };
+        for x in [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1.5,
+            10.0,
+            100.0,
+            123456.0,
+            0.001,
+            1e-5,
+            1e-7,
+            1e15,
+            1e16,
+            1e17,
+            1e21,
+            1e300,
+            -6.067497266205681e-11,
+            0.1,
+            1.0 / 3.0,
+            5e-324,
+            -2.2250738585072014e-308,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            0.004999999999999999,
+            9007199254740993.0,
+            // Exact ties between two shortest candidates (Rust takes the upper one).
+            f64::from_bits(0x4318_0467_b3a7_ed6d),
+            1690060720831323.25,
+            0.125,
+            2.5,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ] {
+            check(x);
+        }
+        // Random bit patterns (every exponent) and random values of the channels' magnitudes.
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for _ in 0..200_000 {
+            check(f64::from_bits(next()));
+            let r = next();
+            let mantissa = (r >> 11) as f64 / (1u64 << 53) as f64;
+            let scale = 10f64.powi((r % 24) as i32 - 12);
+            check((mantissa - 0.5) * scale);
+            // Short decimals (few digits), where ties between shortest candidates would show.
+            check(((r % 100_000) as f64 - 50_000.0) * 10f64.powi((r >> 40) as i32 % 9 - 6));
+        }
     }
 
     #[test]

@@ -12,6 +12,7 @@ use std::path::Path;
 use stochrail_dynamics::ChannelRecorder;
 
 use crate::atomic::write_atomically;
+use crate::csv_number::push_exponent;
 use crate::error::IoError;
 use crate::netcdf::{Variable, write_netcdf};
 
@@ -91,8 +92,9 @@ pub fn write_channels_csv(
     out.push('\n');
     for k in 0..recorder.samples() {
         let _ = write!(out, "{},{}", recorder.mileage[k], recorder.time[k]);
-        for v in &recorder.values[k * width..(k + 1) * width] {
-            let _ = write!(out, ",{v:e}");
+        for &v in &recorder.values[k * width..(k + 1) * width] {
+            out.push(',');
+            push_exponent(&mut out, v);
         }
         out.push('\n');
     }
