@@ -76,84 +76,108 @@ pub fn push_exponent(out: &mut String, x: f64) {
         });
         return;
     }
-    if x.is_sign_negative() {
-        out.push('-');
-    }
     if x == 0.0 {
-        out.push_str("0e0");
+        out.push_str(if x.is_sign_negative() { "-0e0" } else { "0e0" });
         return;
     }
     let mut buffer = ryu::Buffer::new();
-    let text = buffer.format_finite(x.abs());
-    let (mantissa, exponent) = match text.split_once('e') {
-        Some((m, e)) => (m, e.parse::<i32>().unwrap_or(0)),
+    let text = buffer.format_finite(x.abs()).as_bytes();
+    // Ryu writes `ddd.ddd`, `0.000ddd` or `d.ddde-x`: its significant digits (without leading
+    // and trailing zeros) and the exponent of the first one.
+    let (mantissa, exponent) = match text.iter().position(|&b| b == b'e') {
+        Some(i) => (&text[..i], parse_exponent(&text[i + 1..])),
         None => (text, 0),
     };
-    // The mantissa's digits without the point; `point` digits stand before it.
-    let (int_part, frac_part) = mantissa.split_once('.').unwrap_or((mantissa, ""));
-    let mut point = int_part.len() as i32;
-    let digits = int_part.bytes().chain(frac_part.bytes());
-    let mut significant = [0u8; 32];
-    let mut len = 0;
-    for d in digits {
-        if len == 0 && d == b'0' {
-            point -= 1;
+    let mut digits = [0u8; 24];
+    let (mut len, mut point, mut before_point) = (0usize, 0i32, true);
+    for &b in mantissa {
+        if b == b'.' {
+            before_point = false;
             continue;
         }
-        if len < significant.len() {
-            significant[len] = d;
+        if before_point {
+            point += 1;
+        }
+        if len == 0 && b == b'0' {
+            point -= 1;
+        } else if len < digits.len() {
+            digits[len] = b;
             len += 1;
         }
     }
-    while len > 1 && significant[len - 1] == b'0' {
+    while len > 1 && digits[len - 1] == b'0' {
         len -= 1;
     }
     let mut e = point - 1 + exponent;
     // Ryu breaks an exact tie between two shortest candidates towards the even one, Rust's
     // formatter upwards: where x lies exactly halfway above the digits, take the upper ones.
-    let value = significant[..len]
+    let value = digits[..len]
         .iter()
         .fold(0u64, |v, &d| v * 10 + u64::from(d - b'0'));
     if halfway_above(x.abs(), value, e - (len as i32 - 1)) {
         let mut i = len;
         loop {
             if i == 0 {
-                // 9…9 + 1: one digit more, a power of ten.
-                significant[0] = b'1';
+                // 9…9 + 1: a power of ten.
+                digits[0] = b'1';
                 len = 1;
                 e += 1;
                 break;
             }
             i -= 1;
-            if significant[i] == b'9' {
-                significant[i] = b'0';
+            if digits[i] == b'9' {
+                digits[i] = b'0';
             } else {
-                significant[i] += 1;
+                digits[i] += 1;
                 break;
             }
         }
-        while len > 1 && significant[len - 1] == b'0' {
+        while len > 1 && digits[len - 1] == b'0' {
             len -= 1;
         }
     }
-    out.push(char::from(significant[0]));
+    // Rust's layout: sign, d[.ddd], e, exponent (at most three digits: |e| ≤ 324).
+    let mut text = [0u8; 40];
+    let mut n = 0;
+    let mut put = |b: u8| {
+        text[n] = b;
+        n += 1;
+    };
+    if x < 0.0 {
+        put(b'-');
+    }
+    put(digits[0]);
     if len > 1 {
-        out.push('.');
-        for &d in &significant[1..len] {
-            out.push(char::from(d));
+        put(b'.');
+        for &d in &digits[1..len] {
+            put(d);
         }
     }
-    out.push('e');
+    put(b'e');
     if e < 0 {
-        out.push('-');
+        put(b'-');
     }
-    // At most three digits (|e| ≤ 324).
-    let n = e.unsigned_abs();
-    for (place, always) in [(100, false), (10, false), (1, true)] {
-        if always || n >= place {
-            out.push(char::from(b'0' + ((n / place) % 10) as u8));
-        }
+    let a = e.unsigned_abs();
+    if a >= 100 {
+        put(b'0' + (a / 100) as u8);
     }
+    if a >= 10 {
+        put(b'0' + (a / 10 % 10) as u8);
+    }
+    put(b'0' + (a % 10) as u8);
+    out.push_str(std::str::from_utf8(&text[..n]).unwrap_or_default());
+}
+
+/// The decimal exponent after Ryu's `e` (an optional `-`, digits).
+fn parse_exponent(text: &[u8]) -> i32 {
+    let (negative, digits) = match text.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        _ => (false, text),
+    };
+    let v = digits
+        .iter()
+        .fold(0i32, |v, &d| v * 10 + i32::from(d - b'0'));
+    if negative { -v } else { v }
 }
 
 /// Whether x (finite, > 0) equals (d + ½)·10^e exactly: with x = m·2^k (m odd), whether
