@@ -481,3 +481,155 @@ pub fn modal_acceleration(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::irregularity::Irregularities;
+    use crate::track_model::PlainTrack;
+    use stochrail_profile::standard::builtin;
+
+    /// Flexible plain track, 30 m, modes up to 800 Hz.
+    fn flexible() -> FlexibleTrack {
+        let rail = builtin("CHN60").unwrap().unwrap();
+        let track = PlainTrack::new(&rail, 1.435, 0.016, Irregularities::none()).unwrap();
+        let options = StructureOptions {
+            fmax_hz: Some(800.0),
+            range_m: Some((-15.0, 15.0)),
+            ..Default::default()
+        };
+        FlexibleTrack::for_plain(&track, &options, None).unwrap()
+    }
+
+    /// The projection as it was written before the kernels were regrouped: two rows per pass
+    /// against p and ṗ, four lanes each, (l0 + l1) + (l2 + l3), then the tail.
+    fn reference_dot_pair(rows: [&[f32]; 2], p: &[f64], pdot: &[f64]) -> [f64; 4] {
+        let n = p.len();
+        let mut acc = [[0.0f64; 4]; 4];
+        let n4 = n - n % 4;
+        for k in (0..n4).step_by(4) {
+            for lane in 0..4 {
+                let i = k + lane;
+                let (a, b) = (f64::from(rows[0][i]), f64::from(rows[1][i]));
+                acc[0][lane] += a * p[i];
+                acc[1][lane] += a * pdot[i];
+                acc[2][lane] += b * p[i];
+                acc[3][lane] += b * pdot[i];
+            }
+        }
+        let mut sum = acc.map(|a| (a[0] + a[1]) + (a[2] + a[3]));
+        for i in n4..n {
+            let (a, b) = (f64::from(rows[0][i]), f64::from(rows[1][i]));
+            sum[0] += a * p[i];
+            sum[1] += a * pdot[i];
+            sum[2] += b * p[i];
+            sum[3] += b * pdot[i];
+        }
+        sum
+    }
+
+    /// The former three passes over f: rows 0–3, rows 4–7, rows 8–9.
+    fn reference_add_rows(rows: &[&[f32]; 10], c: &[f64; 10], f: &mut [f64]) {
+        for first in [0, 4] {
+            for (i, fr) in f.iter_mut().enumerate() {
+                *fr += c[first] * f64::from(rows[first][i])
+                    + c[first + 1] * f64::from(rows[first + 1][i])
+                    + c[first + 2] * f64::from(rows[first + 2][i])
+                    + c[first + 3] * f64::from(rows[first + 3][i]);
+            }
+        }
+        for (i, fr) in f.iter_mut().enumerate() {
+            *fr += c[8] * f64::from(rows[8][i]) + c[9] * f64::from(rows[9][i]);
+        }
+    }
+
+    #[test]
+    fn regrouped_projection_is_bitwise_the_former_one() {
+        let flex = flexible();
+        let n = flex.modes();
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let mut basis = RailBasis::default();
+        for trial in 0..30 {
+            basis.fill(&flex, trial % 2, -12.0 + 24.0 * (rnd() + 0.5));
+            assert!(basis.valid);
+            let p: Vec<f64> = (0..n).map(|_| 1e-3 * rnd()).collect();
+            let v: Vec<f64> = (0..n).map(|_| 1e-1 * rnd()).collect();
+            let (dy, dz) = (0.04 * rnd(), 0.095 + 0.01 * rnd());
+            let rows = basis.rows(&flex);
+            let (pl, vl) = (basis.local(&flex, &p), basis.local(&flex, &v));
+            let (mut d, mut dv) = ([0.0; 10], [0.0; 10]);
+            for j in (0..10).step_by(2) {
+                let [a, av, b, bv] = reference_dot_pair([rows[j], rows[j + 1]], pl, vl);
+                (d[j], dv[j], d[j + 1], dv[j + 1]) = (a, av, b, bv);
+            }
+            let ip = basis.ip.as_ref().unwrap();
+            let want = point_motion(ip, dy, dz, &d, &dv);
+            // Every path: both vectors in one pass, one at a time, the velocity alone.
+            let full = basis.motion(&flex, dy, dz, &p, &v);
+            let split = basis.displacement(&flex, dy, dz, &p);
+            let velocity = basis.velocity(&flex, dy, dz, &v);
+            let bits = |m: &RailPointMotion| {
+                [
+                    m.displacement[0],
+                    m.displacement[1],
+                    m.slope[0],
+                    m.slope[1],
+                    m.longitudinal,
+                ]
+                .map(f64::to_bits)
+            };
+            assert_eq!(bits(&full), bits(&want), "trial {trial}");
+            assert_eq!(bits(&split), bits(&want), "trial {trial}");
+            assert_eq!(
+                full.velocity.map(f64::to_bits),
+                want.velocity.map(f64::to_bits)
+            );
+            assert_eq!(velocity.map(f64::to_bits), want.velocity.map(f64::to_bits));
+            assert_eq!(dot10(&rows, pl).map(f64::to_bits), d.map(f64::to_bits));
+            // One pass of add_rows is the former three.
+            let c = basis.force_coefficients(dy, dz, [3e4 * rnd(), 2e4 * rnd(), 8e4 * rnd()]);
+            let start: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let (mut got, mut want_f) = (start.clone(), start);
+            basis.add_rows(&flex, &c, &mut got);
+            let (o, m) = (basis.offset, rows[0].len());
+            reference_add_rows(&rows, &c, &mut want_f[o..o + m]);
+            assert!(
+                got.iter()
+                    .zip(&want_f)
+                    .all(|(a, b)| a.to_bits() == b.to_bits())
+            );
+        }
+    }
+
+    #[test]
+    fn summed_patch_coefficients_equal_the_patches_one_by_one() {
+        let flex = flexible();
+        let n = flex.modes();
+        let mut basis = RailBasis::default();
+        basis.fill(&flex, 1, 3.21);
+        let patches = [
+            (0.012, 0.093, [1.2e3, -4.0e3, -6.1e4]),
+            (-0.021, 0.101, [-3.0e2, 1.9e4, -2.2e4]),
+        ];
+        let (mut one_by_one, mut summed) = (vec![0.0; n], vec![0.0; n]);
+        let mut sum = [0.0; 10];
+        for (dy, dz, force) in patches {
+            basis.add_force(&flex, dy, dz, force, &mut one_by_one);
+            let c = basis.force_coefficients(dy, dz, force);
+            sum.iter_mut().zip(c).for_each(|(s, c)| *s += c);
+        }
+        basis.add_rows(&flex, &sum, &mut summed);
+        let scale = one_by_one.iter().fold(0.0f64, |m, f| m.max(f.abs()));
+        assert!(scale > 0.0);
+        for (a, b) in one_by_one.iter().zip(&summed) {
+            assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
+        }
+    }
+}
