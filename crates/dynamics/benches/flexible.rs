@@ -148,6 +148,82 @@ fn step_modal_projection(bencher: Bencher) {
     });
 }
 
+/// The rail points of the switch-panel state and its modal coordinates.
+fn switch_points() -> (
+    &'static FlexibleTrack,
+    Vec<(usize, f64)>,
+    stochrail_dynamics::State,
+    usize,
+) {
+    let (s, state) = in_the_switch(&systems().1);
+    let flex = systems().1.flexible.as_ref().expect("flexible");
+    let mut e = s.evaluation();
+    s.evaluate(0.0, &state.q, &state.v, &state.s, &mut e)
+        .expect("evaluation");
+    let mut points = Vec::new();
+    for i in 0..4 {
+        for side in Side::BOTH {
+            for &slot in &e.rail_slots[i][side] {
+                points.push((flex.line_of[side][slot], e.mileage[i]));
+            }
+        }
+    }
+    (flex, points, state, s.vehicle.dof())
+}
+
+/// The rail motion alone at every rail point (displacement, slope and velocity: 20 dot products
+/// of the element's rows per point, one pass over the rows).
+#[divan::bench]
+fn step_rail_motion(bencher: Bencher) {
+    let (flex, points, state, nv) = switch_points();
+    let mut basis = vec![RailBasis::default(); points.len()];
+    for (b, &(li, x)) in basis.iter_mut().zip(&points) {
+        b.fill(flex, li, x);
+    }
+    let (p, pdot) = (&state.q[nv..], &state.v[nv..]);
+    bencher.bench_local(|| {
+        basis
+            .iter()
+            .map(|b| b.motion(flex, 0.01, 0.095, black_box(p), pdot).velocity[1])
+            .sum::<f64>()
+    });
+}
+
+/// The displacement and slope alone at every rail point (10 dot products per point): what a rail
+/// without a patch costs in the hot path.
+#[divan::bench]
+fn step_rail_displacement(bencher: Bencher) {
+    let (flex, points, state, nv) = switch_points();
+    let mut basis = vec![RailBasis::default(); points.len()];
+    for (b, &(li, x)) in basis.iter_mut().zip(&points) {
+        b.fill(flex, li, x);
+    }
+    let p = &state.q[nv..];
+    bencher.bench_local(|| {
+        basis
+            .iter()
+            .map(|b| b.displacement(flex, 0.01, 0.095, black_box(p)).displacement[1])
+            .sum::<f64>()
+    });
+}
+
+/// The generalised forces alone: one set of row coefficients added per rail point.
+#[divan::bench]
+fn step_generalised_forces(bencher: Bencher) {
+    let (flex, points, _, _) = switch_points();
+    let mut basis = vec![RailBasis::default(); points.len()];
+    for (b, &(li, x)) in basis.iter_mut().zip(&points) {
+        b.fill(flex, li, x);
+    }
+    let mut force = vec![0.0; flex.modes()];
+    bencher.bench_local(|| {
+        for b in &basis {
+            b.add_force(flex, 0.01, 0.095, [5e3, 1e3, -6e4], black_box(&mut force));
+        }
+        force[0]
+    });
+}
+
 #[divan::bench]
 fn step_vehicle_forces(bencher: Bencher) {
     let (s, state) = in_the_switch(&systems().0);

@@ -19,5 +19,5 @@ mod netcdf_header_check;
 pub mod probabilities;
 pub mod run_channels;
 
-pub use csv_number::{Num, OptNum, grid_point, push_exponent};
+pub use csv_number::{Num, OptNum, grid_point};
 pub use error::IoError;

@@ -12,7 +12,6 @@ use std::path::Path;
 use stochrail_dynamics::ChannelRecorder;
 
 use crate::atomic::write_atomically;
-use crate::csv_number::push_exponent;
 use crate::error::IoError;
 use crate::netcdf::{Variable, write_netcdf};
 
@@ -92,9 +91,8 @@ pub fn write_channels_csv(
     out.push('\n');
     for k in 0..recorder.samples() {
         let _ = write!(out, "{},{}", recorder.mileage[k], recorder.time[k]);
-        for &v in &recorder.values[k * width..(k + 1) * width] {
-            out.push(',');
-            push_exponent(&mut out, v);
+        for v in &recorder.values[k * width..(k + 1) * width] {
+            let _ = write!(out, ",{v:e}");
         }
         out.push('\n');
     }
