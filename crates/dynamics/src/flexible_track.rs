@@ -139,10 +139,6 @@ pub struct FlexibleBuffers {
     /// Per rail point of one wheel: the summed coefficients of its element's rows in the
     /// generalised forces of its patches (`None`: no loaded patch).
     pub coefficients: Vec<Option<[f64; 10]>>,
-    /// Whether each rail slot had a patch at this buffer's last evaluation, `[wheelset][side][slot]`:
-    /// where it did, the rail's velocity is taken in the same pass over the rows as its
-    /// displacement (a guess that only saves work; the bits do not depend on it).
-    pub patched: Vec<[Vec<bool>; 2]>,
 }
 
 /// How one point of a rail's axis moves with the modes: the element's 10 DOFs (their rows of
@@ -168,8 +164,6 @@ pub struct RailBasis {
     /// Offsets (dy, dz) from the axis of the point whose motion was last taken (the coupled
     /// system's record, for the velocity it computes later).
     pub(crate) at: (f64, f64),
-    /// Whether the velocity at `at` was taken with the displacement.
-    pub(crate) has_velocity: bool,
 }
 
 /// Displacement, velocity and slope along the track of a rail point (track frame, m, m/s, m/m).
@@ -225,54 +219,6 @@ fn dot10(rows: &[&[f32]; 10], x: &[f64]) -> [f64; 10] {
     let a = dot_rows([rows[0], rows[1], rows[2], rows[3], rows[4]], x);
     let b = dot_rows([rows[5], rows[6], rows[7], rows[8], rows[9]], x);
     [a[0], a[1], a[2], a[3], a[4], b[0], b[1], b[2], b[3], b[4]]
-}
-
-/// [`dot_rows`] of two rows with two vectors in one pass (each row read and converted once):
-/// `(rows · x, rows · y)`, the same bits as two calls of `dot_rows`.
-#[inline(always)]
-fn dot_rows_xy(rows: [&[f32]; 2], x: &[f64], y: &[f64]) -> ([f64; 2], [f64; 2]) {
-    let n = x.len();
-    let (xc, xt) = x.as_chunks::<4>();
-    let (yc, yt) = y[..n].as_chunks::<4>();
-    let yc = &yc[..xc.len()];
-    let rows = rows.map(|r| {
-        let (rc, rt) = r[..n].as_chunks::<4>();
-        (&rc[..xc.len()], rt)
-    });
-    let mut acc = [[[0.0f64; 4]; 2]; 2];
-    for i in 0..xc.len() {
-        let (xv, yv) = (&xc[i], &yc[i]);
-        for (a, (rc, _)) in acc.iter_mut().zip(&rows) {
-            let r = &rc[i];
-            for lane in 0..4 {
-                let w = f64::from(r[lane]);
-                a[0][lane] += w * xv[lane];
-                a[1][lane] += w * yv[lane];
-            }
-        }
-    }
-    let mut sx = [0.0; 2];
-    let mut sy = [0.0; 2];
-    for (j, (_, rt)) in rows.iter().enumerate() {
-        let [ax, ay] = acc[j];
-        sx[j] = (ax[0] + ax[1]) + (ax[2] + ax[3]);
-        sy[j] = (ay[0] + ay[1]) + (ay[2] + ay[3]);
-        for ((&r, &xv), &yv) in rt.iter().zip(xt).zip(yt) {
-            sx[j] += f64::from(r) * xv;
-            sy[j] += f64::from(r) * yv;
-        }
-    }
-    (sx, sy)
-}
-
-/// [`dot10`] with two vectors in one pass over the rows: `(rows · x, rows · y)`.
-fn dot10_xy(rows: &[&[f32]; 10], x: &[f64], y: &[f64]) -> ([f64; 10], [f64; 10]) {
-    let (mut dx, mut dy) = ([0.0; 10], [0.0; 10]);
-    for j in (0..10).step_by(2) {
-        let (a, b) = dot_rows_xy([rows[j], rows[j + 1]], x, y);
-        (dx[j], dx[j + 1], dy[j], dy[j + 1]) = (a[0], a[1], b[0], b[1]);
-    }
-    (dx, dy)
 }
 
 /// The rail point's motion from the 10 nodal values `d` (rows · p) and `dv` (rows · ṗ).
@@ -340,11 +286,9 @@ impl RailBasis {
         let Some(ip) = &self.ip else {
             return RailPointMotion::default();
         };
-        let (d, dv) = dot10_xy(
-            &self.rows(flex),
-            self.local(flex, p),
-            self.local(flex, pdot),
-        );
+        let rows = self.rows(flex);
+        let d = dot10(&rows, self.local(flex, p));
+        let dv = dot10(&rows, self.local(flex, pdot));
         point_motion(ip, dy, dz, &d, &dv)
     }
 

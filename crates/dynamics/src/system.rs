@@ -166,14 +166,6 @@ impl CoupledSystem {
                         .collect(),
                     basis: (0..WHEELSETS).map(|_| [Vec::new(), Vec::new()]).collect(),
                     coefficients: Vec::new(),
-                    patched: (0..WHEELSETS)
-                        .map(|_| {
-                            [
-                                vec![false; f.line_of[0].len()],
-                                vec![false; f.line_of[1].len()],
-                            ]
-                        })
-                        .collect(),
                 },
             },
             forces: self.vehicle.zero_forces(),
@@ -261,17 +253,16 @@ impl CoupledSystem {
             (last_y, &mut basis),
             buf,
             slots,
-            None,
+            true,
         );
         buf
     }
 
     /// [`Self::placed_rails`] on flexible track, keeping the modes evaluated at each rail point in
     /// `basis` for the generalised forces after the contact (the hot path reuses its buffers).
-    /// With `velocity_for` (per slot), only those rails get their velocity here; the others are
-    /// left for [`Self::complete_rail`] (the hot path computes it only for the rails with a
-    /// patch: half the modal work of a rail point, and the only part the search does not need;
-    /// where the last evaluation had a patch it is taken in the same pass as the displacement).
+    /// Without `with_velocity` the rails' velocities are left for [`Self::complete_rail`] (the
+    /// hot path computes them only for the rails with a patch: half the modal work of a rail
+    /// point, and the only part the search does not need).
     #[allow(clippy::too_many_arguments)]
     fn flexible_rails(
         &self,
@@ -282,7 +273,7 @@ impl CoupledSystem {
         (last_y, basis): (&[f64], &mut Vec<RailBasis>),
         buf: &mut Vec<PlacedRail>,
         slots: &mut Vec<usize>,
-        velocity_for: Option<&[bool]>,
+        with_velocity: bool,
     ) {
         match &self.track {
             Track::Plain(t) => {
@@ -313,14 +304,12 @@ impl CoupledSystem {
                 .filter(|y| y.is_finite())
                 .unwrap_or(axis);
             let (dy, dz) = (y - axis, line.section.axis_below_top);
-            let with_velocity = velocity_for.is_none_or(|v| v.get(slot).copied().unwrap_or(false));
             let motion = if with_velocity {
                 b.motion(flex, dy, dz, p, pdot)
             } else {
                 b.displacement(flex, dy, dz, p)
             };
             b.at = (dy, dz);
-            b.has_velocity = with_velocity;
             rail.u_offset += rail.side.sign() * motion.displacement[0];
             rail.z_offset += motion.displacement[1];
             rail.velocity = motion.velocity;
@@ -331,7 +320,7 @@ impl CoupledSystem {
     /// The velocity of a rail placed by [`Self::flexible_rails`] without it, at the same point
     /// (the same bits as with it).
     fn complete_rail(flex: &FlexibleTrack, basis: &RailBasis, pdot: &[f64], rail: &mut PlacedRail) {
-        if basis.valid && !basis.has_velocity {
+        if basis.valid {
             let (dy, dz) = basis.at;
             rail.velocity = basis.velocity(flex, dy, dz, pdot);
         }
@@ -421,7 +410,7 @@ impl CoupledSystem {
                             ),
                             &mut out.rails[i][side],
                             &mut out.rail_slots[i][side],
-                            Some(&out.flex.patched[i][side]),
+                            false,
                         );
                         let basis = &out.flex.basis[i][side];
                         evaluate_wheel_completing(
@@ -433,14 +422,6 @@ impl CoupledSystem {
                             contact,
                             |k, rail| Self::complete_rail(flex, &basis[k], pdot, rail),
                         )?;
-                        let (slots, patched) =
-                            (&out.rail_slots[i][side], &mut out.flex.patched[i][side]);
-                        patched.iter_mut().for_each(|p| *p = false);
-                        for p in &contact.patches {
-                            if let Some(&slot) = slots.get(p.geometry.rail) {
-                                patched[slot] = true;
-                            }
-                        }
                     }
                 }
                 let centre = [0.0, motion.pose.y, motion.pose.z];
