@@ -207,6 +207,17 @@ fn step_rail_displacement(bencher: Bencher) {
     });
 }
 
+/// The displacement of one rail point, repeated (its rows stay in the cache): against
+/// `step_rail_displacement` / points, what the cache misses of the rows cost.
+#[divan::bench]
+fn step_rail_displacement_one_point_cached(bencher: Bencher) {
+    let (flex, points, state, nv) = switch_points();
+    let mut b = RailBasis::default();
+    b.fill(flex, points[0].0, points[0].1);
+    let p = &state.q[nv..];
+    bencher.bench_local(|| b.displacement(flex, 0.01, 0.095, black_box(p)).displacement[1]);
+}
+
 /// The generalised forces alone: one set of row coefficients added per rail point.
 #[divan::bench]
 fn step_generalised_forces(bencher: Bencher) {
