@@ -1,8 +1,9 @@
 //! The flexible 07(009) turnout (3958 modes ≤ 2000 Hz): one coupled step split into its parts —
 //! the whole evaluation, the same on rigid rails (contact + vehicle), the modal projection alone
-//! (mode basis at the rail points, rail motion, generalised forces, modal accelerations), the
-//! vehicle's suspension forces alone — and the real-time factor of the full pass at 400 km/h
-//! (150 m from 30 m before the toe, Δt = 5e-5 s) on one core.
+//! (mode basis at the rail points, rail motion, generalised forces, modal accelerations) and its
+//! pieces (the rail motion with and without the velocity, one point with its rows in the cache,
+//! the generalised forces), the vehicle's suspension forces alone — and the real-time factor of
+//! the full pass at 400 km/h (150 m from 30 m before the toe, Δt = 5e-5 s) on one core.
 //!
 //! `cargo bench -p stochrail-dynamics --bench flexible`. The modes come from the modal cache
 //! (`$STOCHRAIL_CACHE`, else `~/.cache/stochrail`); the first run computes them (≈ 2 min).
