@@ -299,7 +299,7 @@ pub fn write_comparison_figures(
     {
         let mut plot = LinePlot::new(
             &format!("{}: {label}, PDEM vs Monte Carlo", resp.name),
-            "mileage from the switch toe (m)",
+            crate::run_figures::mileage_label(study),
             &format!("{label} of {} ({})", resp.name, resp.unit),
         );
         plot.series.push(Series {

@@ -21,7 +21,7 @@ use crate::reliability::{Reliability, extremes, reliability, safety_limit};
 use crate::response_summary::{DensityFacts, ResponseSummary, summarise};
 use crate::responses::Response;
 use crate::run_figures::{
-    extra_inside_distance, parameter_label, write_runs_figure, write_spread_figure,
+    extra_inside_distance, mileage_label, parameter_label, write_runs_figure, write_spread_figure,
     write_transition_figures,
 };
 use crate::sample_store::Sample;
@@ -186,7 +186,7 @@ pub fn post_process(
         let spread = response_spread(&values, &moments.p05, &moments.p95, &probability);
         write_spread(&out.join(format!("spread_{}.csv", resp.name)), &spread)?;
         let fig = Instant::now();
-        write_spread_figure(out, resp, &spread)?;
+        write_spread_figure(out, mileage_label(study), resp, &spread)?;
         figures_s += fig.elapsed().as_secs_f64();
         let raw_max = samples
             .iter()
@@ -375,6 +375,7 @@ fn write_density(
     };
     write_runs_figure(
         out,
+        mileage_label(study),
         resp,
         t,
         (&moments.mean, &lo, &hi),

@@ -175,6 +175,11 @@ impl RandomIrregularity {
         }))
     }
 
+    /// Spectral terms per component of the field.
+    pub fn terms(&self) -> usize {
+        self.field.model().terms()
+    }
+
     /// The irregularities of the sample with `parameters` (the study's random values in order).
     pub fn irregularities(&self, parameters: &[f64]) -> Result<Irregularities, StudyError> {
         let theta: Vec<f64> = self

@@ -14,9 +14,20 @@ use crate::sample_store::Sample;
 use crate::spread::ResponseSpread;
 use crate::study_file::StudyFile;
 
+/// The mileage axis of a study's figures: from the switch toe through a turnout, plain mileage on
+/// plain track (a plain-track study's figures said "from the switch toe").
+pub fn mileage_label(study: &StudyFile) -> &'static str {
+    if study.run.turnout.is_some() {
+        "mileage from the switch toe (m)"
+    } else {
+        "mileage (m)"
+    }
+}
+
 /// `runs_<r>.png/svg`: the PDEM mean and p05/p95 (envelopes, as on the map) with the extra runs.
 pub fn write_runs_figure(
     out: &Path,
+    axis: &str,
     resp: &Response,
     t: &[f64],
     band: (&[f64], &[f64], &[f64]),
@@ -39,7 +50,7 @@ pub fn write_runs_figure(
         .collect();
     let mut plot = LinePlot::new(
         &format!("{}: PDEM mean and band, extra runs", resp.name),
-        "mileage from the switch toe (m)",
+        axis,
         &format!("{} ({})", resp.name, resp.unit),
     );
     plot.series.push(Series {
@@ -73,13 +84,14 @@ pub fn write_runs_figure(
 /// range over the samples, along the run.
 pub fn write_spread_figure(
     out: &Path,
+    axis: &str,
     resp: &Response,
     spread: &ResponseSpread,
 ) -> Result<(), StudyError> {
     let t = &spread.t;
     let mut plot = LinePlot::new(
         &format!("{}: spread over the samples", resp.name),
-        "mileage from the switch toe (m)",
+        axis,
         &format!("{} ({})", resp.name, resp.unit),
     );
     plot.series.push(Series {

@@ -213,3 +213,17 @@ fn the_example_study_parses() {
     assert_eq!(s.random.len(), 3);
     assert!(RandomIrregularity::from_study(&s).unwrap().is_some());
 }
+
+/// The turnout example (flexible No.18, the field and the seed's inside distance on inverse-CDF
+/// points) parses and builds its field: 36 terms per component on 300 points.
+#[test]
+fn the_turnout_example_study_parses_and_builds_its_field() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../studies/irregularity_turnout.toml");
+    let s = StudyFile::parse(&StudySource::file(&path).unwrap())
+        .map_err(|e| e.one_line())
+        .unwrap();
+    assert_eq!(s.random.len(), 3);
+    let field = RandomIrregularity::from_study(&s).unwrap().unwrap();
+    assert_eq!(field.terms(), 36);
+}
