@@ -208,6 +208,11 @@ pub fn study_hash(study: &StudyFile, method: SampleMethod, planned: &[PlannedSam
         map.remove("gdee");
     }
     h.update(samples_only.to_string().as_bytes());
+    // The random irregularity field's design is not in the file: samples of the former field
+    // (integers 1…4N, uniform terms) must not be resumed as samples of the lattice field.
+    if study.irregularity.is_some() {
+        h.update(b"irregularity field: on the lattice, log-spaced (issue 18)");
+    }
     h.update(format!("{method:?}").as_bytes());
     for p in planned {
         for v in &p.parameters {
