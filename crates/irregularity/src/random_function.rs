@@ -60,6 +60,9 @@ pub struct RandomFunctionField {
     orders_y: [Vec<u64>; 4],
 }
 
+/// Free frequency pairs one term takes: X and Y of four components, two coefficients per pair.
+const PAIRS_PER_TERM: usize = 4;
+
 fn shuffle<T>(v: &mut [T], rng: &mut ChaCha8Rng) {
     for i in (1..v.len()).rev() {
         let j = (rng.next_u64() % (i as u64 + 1)) as usize;
@@ -107,7 +110,7 @@ impl RandomFunctionField {
     /// and a Y of each of the four components, each coefficient one of the two integers of a free
     /// frequency pair, so N = ⌊free pairs / 4⌋.
     pub fn lattice_capacity(layout: &LatticeLayout) -> usize {
-        layout.free_pairs().len() / 4
+        layout.free_pairs().len() / PAIRS_PER_TERM
     }
 
     /// The field of `spectrum` over `band` for a PDEM point set on `layout`, with `terms`
@@ -125,13 +128,15 @@ impl RandomFunctionField {
     ) -> Result<Self, IrregularityError> {
         let dims = layout.theta_generators().len();
         check_dims(dims)?;
-        let capacity = Self::lattice_capacity(layout);
+        let mut pairs = layout.free_pairs();
+        let free = pairs.len();
+        let capacity = free / PAIRS_PER_TERM;
         let terms = terms.unwrap_or(capacity);
         if capacity == 0 {
             return Err(IrregularityError::Input(format!(
                 "a {}-point set carries no spectral term exactly (each term takes 4 of its {} free frequency pairs); use at least {} points",
                 layout.size(),
-                layout.free_pairs().len(),
+                free,
                 layout.points_for(1)
             )));
         }
@@ -139,12 +144,11 @@ impl RandomFunctionField {
             return Err(IrregularityError::Input(format!(
                 "{terms} spectral terms on a {}-point set: it carries at most {capacity} per component exactly (8 coefficients per term, {} free frequency pairs of 2); use more points or fewer terms",
                 layout.size(),
-                layout.free_pairs().len()
+                free
             )));
         }
         let model = SpectralModel::logarithmic(spectrum, band, terms)?;
         let mut rng = ChaCha8Rng::seed_from_u64(ORDERING_SEED);
-        let mut pairs = layout.free_pairs();
         shuffle(&mut pairs, &mut rng);
         let mut orders_x: [Vec<u64>; 4] = Default::default();
         let mut orders_y: [Vec<u64>; 4] = Default::default();

@@ -131,9 +131,8 @@ pub fn run(args: &IrregularityArgs) -> Result<()> {
     }
     let (sample, how, model) = match (&args.point, args.seed) {
         (Some(Point(theta)), _) => {
-            let dims = theta.len() as u64;
             let n = args.points as usize;
-            let vector = best_korobov_lattice(n, dims as usize).vector;
+            let vector = best_korobov_lattice(n, theta.len()).vector;
             let layout = LatticeLayout::new(n, vector, vec![]).context("--points")?;
             let field = RandomFunctionField::on_lattice(spectrum, band, &layout, args.terms)
                 .context("--terms, --points")?;
