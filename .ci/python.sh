@@ -13,12 +13,18 @@ if ! python3 -c "import venv, ensurepip" >/dev/null 2>&1; then
         exit 1
     fi
 fi
-cargo clippy --manifest-path python/Cargo.toml -q -- -D warnings
+# The extension module is a member of the workspace (formatted and linted with it by .ci/run) and
+# builds into its target folder after the command-line program, so the engine crates and their
+# dependencies compile once for both. The wheel is built by maturin directly and installed with its
+# test extras: the same build backend as `pip install ./python`, without pip's isolated rebuild.
+# The comparisons run the command-line program of the same commit.
+cargo build --release -q -p stochrail
 venv="${STOCHRAIL_VENV:-$(mktemp -d)/venv}"
 python3 -m venv "$venv"
 "$venv/bin/pip" install -q --upgrade pip
 "$venv/bin/pip" install -q "maturin>=1.5,<2"
-"$venv/bin/pip" install -q "./python[test]"
-# The comparisons run the command-line program of the same commit.
-cargo build --release -q -p stochrail
+wheels=$(mktemp -d)
+"$venv/bin/maturin" build --release --quiet -m python/Cargo.toml -o "$wheels"
+wheel=$(ls "$wheels"/stochrail-*.whl)
+"$venv/bin/pip" install -q "$wheel[test]"
 STOCHRAIL_BIN="$PWD/target/release/stochrail" "$venv/bin/python" -m pytest -q python/tests
