@@ -252,6 +252,21 @@ impl Response {
         self
     }
 
+    /// The response with its Sperling window set to `seconds` (`[responses] sperling_window_s`)
+    /// if it is a Sperling index (unchanged otherwise, or for `None`); the description says so.
+    pub fn with_sperling_window(mut self, seconds: Option<f64>) -> Self {
+        if let Some(seconds) = seconds
+            && let Extraction::Sperling(_, _, window) = &mut self.extraction
+        {
+            let former = format!("sliding {window} s window");
+            *window = seconds;
+            self.description = self
+                .description
+                .replace(&former, &format!("sliding {seconds} s window"));
+        }
+        self
+    }
+
     /// The response along the run's samples, at speed `speed` (m/s) and pitch `pitch` (m).
     pub fn extract(
         &self,
@@ -384,6 +399,26 @@ mod tests {
         }
         out.push(channel("ws1_axle_lateral_force", "N"));
         out
+    }
+
+    #[test]
+    fn sperling_window_sets_the_window_of_the_sperling_indices_only() {
+        let mut channels = channels();
+        channels.push(channel("carbody_z_acc", "m/s^2"));
+        let index = resolve("carbody_z_sperling", &channels).unwrap();
+        let longer = index.clone().with_sperling_window(Some(10.0));
+        assert_eq!(
+            longer.extraction,
+            Extraction::Sperling("carbody_z_acc".into(), SperlingDirection::Vertical, 10.0)
+        );
+        assert!(
+            longer.description.contains("sliding 10 s window"),
+            "{}",
+            longer.description
+        );
+        assert_eq!(index.clone().with_sperling_window(None), index);
+        let force = resolve("ws1_left_q", &channels).unwrap();
+        assert_eq!(force.clone().with_sperling_window(Some(10.0)), force);
     }
 
     #[test]

@@ -127,7 +127,10 @@ impl Shared {
             .iter()
             .map(|n| {
                 resolve(n, &channels)
-                    .map(|r| r.with_lowpass(study.responses.lowpass_hz))
+                    .map(|r| {
+                        r.with_lowpass(study.responses.lowpass_hz)
+                            .with_sperling_window(study.responses.sperling_window_s)
+                    })
                     .with_context(|| o.at("responses.names"))
             })
             .collect::<Result<Vec<_>, _>>()?;

@@ -25,6 +25,8 @@ use std::f64::consts::PI;
 pub const SPERLING_WINDOW_S: f64 = 5.0;
 /// Lowest frequency line that counts (Hz).
 pub const SPERLING_MIN_HZ: f64 = 0.5;
+/// Shortest window a study may ask for (s): its line spacing 1/T reaches the 0.5 Hz band edge.
+pub const MIN_SPERLING_WINDOW_S: f64 = 1.0 / SPERLING_MIN_HZ;
 /// Highest frequency line that counts (Hz).
 pub const SPERLING_MAX_HZ: f64 = 40.0;
 /// The constant of the index with the acceleration in m/s².

@@ -13,6 +13,7 @@ use crate::choices::{self, Direction, DistributionKind, RandomParameterName, Rou
 use crate::defaults;
 use crate::error::StudyError;
 use crate::key_lines::KeyLines;
+use crate::sperling::MIN_SPERLING_WINDOW_S;
 
 /// The built-in seed study.
 pub const SEED_STUDY: &str = include_str!("../../../studies/seed.toml");
@@ -240,6 +241,13 @@ pub struct ResponsesSection {
     /// and older studies keep their hash.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub lowpass_hz: Option<f64>,
+    /// Length (s) of the sliding window of the Sperling ride indices `carbody_y_sperling` and
+    /// `carbody_z_sperling` [default: 5 s, GB/T 5599-2019's and UIC 513's sample length]. At least
+    /// 2 s, so the window's frequency lines reach down to the index's 0.5 Hz band edge. The cubic
+    /// line sum depends on the window, so compare indices over one length. Part of the study hash
+    /// when given; absent, it is not serialised and older studies keep their hash.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sperling_window_s: Option<f64>,
 }
 
 impl ResponsesSection {
@@ -608,6 +616,16 @@ impl StudyFile {
         if let Err(m) = self.responses.check_lowpass(slowest, r.pitch_m) {
             return bad("responses.lowpass_hz", m);
         }
+        if let Some(w) = self.responses.sperling_window_s
+            && !(w.is_finite() && (MIN_SPERLING_WINDOW_S..=600.0).contains(&w))
+        {
+            return bad(
+                "responses.sperling_window_s",
+                format!(
+                    "responses.sperling_window_s = {w}: expected seconds in [{MIN_SPERLING_WINDOW_S}, 600] (the window's lines must reach the index's 0.5 Hz band edge)"
+                ),
+            );
+        }
         let w = self.gdee.envelope_window_m;
         if !(w.is_finite() && (0.0..=100.0).contains(&w)) {
             return bad(
@@ -876,6 +894,36 @@ mod tests {
         assert_eq!(back, filtered);
     }
 
+    fn seed_with_sperling_window(value: &str) -> Result<StudyFile, StudyError> {
+        let mut source = StudySource::seed();
+        source.text = source.text.replacen(
+            "[responses]\n",
+            &format!("[responses]\nsperling_window_s = {value}\n"),
+            1,
+        );
+        StudyFile::parse(&source)
+    }
+
+    #[test]
+    fn sperling_window_s_is_hashed_when_given_and_refused_below_the_band_edge() {
+        let method = SampleMethod::Pdem { points: 1 };
+        let plain = seed_with(None).unwrap();
+        let five = seed_with_sperling_window("5.0").unwrap();
+        let ten = seed_with_sperling_window("10.0").unwrap();
+        assert_eq!(ten.responses.sperling_window_s, Some(10.0));
+        let hashes = [&plain, &five, &ten].map(|s| study_hash(s, method, &[]));
+        assert_ne!(hashes[0], hashes[1]);
+        assert_ne!(hashes[1], hashes[2]);
+        for bad in ["1.5", "0.0", "-5.0", "nan", "inf", "1e4"] {
+            let err = seed_with_sperling_window(bad).unwrap_err().to_string();
+            assert!(
+                err.contains("responses.sperling_window_s") && err.contains("expected seconds"),
+                "{bad}: {err}"
+            );
+        }
+        assert!(seed_with_sperling_window("2.0").is_ok());
+    }
+
     #[test]
     fn one_lognormal_by_its_moments_or_by_the_log_parameters_of_the_command_line() {
         let by = |fields: &str| {
@@ -931,6 +979,7 @@ mod tests {
             ResponsesSection {
                 names: vec!["ws1_left_q".into()],
                 lowpass_hz: Some(1000.0),
+                sperling_window_s: None,
             }
             .check_lowpass([300.0, lo, 250.0], 0.01)
         };
