@@ -227,3 +227,24 @@ fn the_turnout_example_study_parses_and_builds_its_field() {
     let field = RandomIrregularity::from_study(&s).unwrap().unwrap();
     assert_eq!(field.terms(), 36);
 }
+
+/// Every example study with a random irregularity field parses and builds its field, with the
+/// number of terms its lattice carries (`studies/README.md` lists them).
+#[test]
+fn every_irregularity_example_study_parses_and_builds_its_field() {
+    for (file, random, terms) in [
+        ("irregularity_turnout_field.toml", 2, 37),
+        ("verification_irregularity_plain.toml", 3, 36),
+        ("verification_irregularity_plain_flexible.toml", 3, 36),
+    ] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../studies")
+            .join(file);
+        let s = StudyFile::parse(&StudySource::file(&path).unwrap())
+            .map_err(|e| e.one_line())
+            .unwrap();
+        assert_eq!(s.random.len(), random, "{file}");
+        let field = RandomIrregularity::from_study(&s).unwrap().unwrap();
+        assert_eq!(field.terms(), terms, "{file}");
+    }
+}
