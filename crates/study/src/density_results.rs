@@ -434,14 +434,21 @@ impl DensityResults {
         Ok(write_density_map(&figure, Some(png), Some(svg))?)
     }
 
-    /// The field on one display grid over every station's support, its atoms and the curves: per
+    /// The field on one display grid over where each station's probability lies (all but
+    /// [`DISPLAY_TAIL`] each side), its atoms and the curves: per
     /// station the probability of each display cell (atom included) over the largest. Each
     /// station is deposited from its own form (exact pieces or its native grid), not from the
     /// coarser output grid of the files.
     fn display_grid(&self, curves: &[Curve]) -> Result<(Grid, Vec<f64>), StudyError> {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for (d, st) in self.field.densities.iter().zip(&self.stats) {
-            if let Some((a, b)) = d.support() {
+            // Where all but DISPLAY_TAIL of the station's probability lies each side, not the
+            // whole support: the characteristics estimate of a many-parameter study spreads a
+            // point with a steep gradient over a wide, faint interval, and the union of such
+            // supports over the run made the axis ten times the density's width.
+            let cdf = d.cdf();
+            let (a, b) = (cdf.quantile(DISPLAY_TAIL), cdf.quantile(1.0 - DISPLAY_TAIL));
+            if a.is_finite() && b.is_finite() {
                 lo = lo.min(a);
                 hi = hi.max(b);
             }
@@ -478,8 +485,15 @@ impl DensityResults {
         {
             // Densities: the atom enters as its probability over the cell width, so that every
             // cell holds its probability over dx before the normalisation.
-            let positive: Vec<(f64, f64, f64)> =
-                d.pieces().iter().copied().filter(|p| p.2 > 0.0).collect();
+            // Pieces beyond the axis are left out (a point mass beyond it would otherwise be
+            // drawn in the end cell).
+            let (axis_lo, axis_hi) = (grid.lo(), grid.hi());
+            let positive: Vec<(f64, f64, f64)> = d
+                .pieces()
+                .iter()
+                .copied()
+                .filter(|p| p.2 > 0.0 && p.1 >= axis_lo && p.0 <= axis_hi)
+                .collect();
             deposit_pieces(&positive, &grid, row);
             if let Some(a) = st.atom {
                 let j = (((a.value - lo) / dx).floor().max(0.0) as usize).min(DISPLAY_CELLS - 1);
@@ -506,6 +520,10 @@ impl DensityResults {
     }
 }
 
+/// The probability each side of every station that the display axis may leave out (its p01 and
+/// p99 bound the axis): a characteristics estimate spreads the steepest points' faint intervals
+/// far beyond every simulated value, and even 0.1 % of them set the axis to five times the band.
+const DISPLAY_TAIL: f64 = 1e-2;
 /// Cells of the display grid of a field with per-station grids.
 const DISPLAY_CELLS: usize = 700;
 /// Display cells each side over which a narrow band is widened (0.4 % of the axis each side).
@@ -539,4 +557,65 @@ pub fn running_envelope(t: &[f64], y: &[f64], w: f64, pick: fn(f64, f64) -> f64)
         out.push(v);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+
+    use super::*;
+    use stochrail_pdem::station_density::ExactPart;
+    use stochrail_pdem::{MassBalance, SolverStatistics, StationDensity};
+
+    fn station(pieces: Vec<(f64, f64, f64)>, lo: f64, hi: f64) -> StationDensity {
+        StationDensity {
+            grid: Grid::new(lo, hi, 10).unwrap(),
+            values: vec![0.0; 10],
+            atom: None,
+            exact: Some(ExactPart { pieces }),
+            mass: MassBalance {
+                in_grid: 1.0,
+                ..MassBalance::default()
+            },
+        }
+    }
+
+    /// Regression (issue 18, the turnout study with a random field): one faint, wide
+    /// characteristics interval of a steep point set the display axis to ten times the density's
+    /// width at every station, squashing the density into a line. The axis now leaves out
+    /// DISPLAY_TAIL of each station's probability each side, and what lies beyond is not drawn.
+    #[test]
+    fn a_faint_wide_piece_does_not_set_the_display_axis() {
+        let densities = vec![
+            station(
+                vec![(-1.0, 1.0, 0.9995), (-100.0, 100.0, 0.0005)],
+                -100.0,
+                100.0,
+            ),
+            station(vec![(-0.5, 1.5, 1.0), (70.0, 70.0, 0.0)], -0.5, 1.5),
+        ];
+        let stats = densities
+            .iter()
+            .map(|d| d.statistics(&STANDARD_QUANTILES))
+            .collect();
+        let results = DensityResults {
+            field: DensityField {
+                stations: vec![0, 1],
+                t: vec![0.0, 1.0],
+                densities,
+                statistics: SolverStatistics::default(),
+                method: FieldMethod::Characteristics,
+            },
+            stats,
+            point_moments: vec![(0.0, 1.0); 2],
+        };
+        let (grid, cells) = results.display_grid(&[]).unwrap();
+        // The 1 % quantiles: within [-1, 1.5], plus 3 % margins.
+        assert!(grid.lo() > -1.2 && grid.lo() < -1.0, "{}", grid.lo());
+        assert!(grid.hi() > 1.5 && grid.hi() < 1.7, "{}", grid.hi());
+        // Each station still shows its band at full brightness.
+        for row in cells.chunks_exact(DISPLAY_CELLS) {
+            assert!((row.iter().copied().fold(0.0, f64::max) - 1.0).abs() < 1e-12);
+        }
+    }
 }

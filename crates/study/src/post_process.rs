@@ -335,10 +335,15 @@ fn write_density(
     )?;
     results.write_stats_csv(&out.join(format!("stats_{}.csv", resp.name)), "mileage_m")?;
     let fig = Instant::now();
+    // The figure's axis says what the mileage is measured from; the files keep `mileage_m`.
+    let figure_axes = Axes {
+        t_name: mileage_label(study).trim_end_matches(" (m)").into(),
+        ..axes.clone()
+    };
     results.write_figure_with(
         &out.join(format!("pdf_{}.png", resp.name)),
         &out.join(format!("pdf_{}.svg", resp.name)),
-        &axes,
+        &figure_axes,
         &format!(
             "PDF of {} ({} points, {})",
             resp.name,
