@@ -232,12 +232,13 @@ pub fn post_process(
         written
     };
 
-    // Wheel-load transitions against the first parameter.
+    // Wheel-load transitions against every random parameter (one column each).
     let keys = transition_keys(samples, extras);
     if !keys.is_empty() {
+        let names: Vec<&str> = study.random.iter().map(|p| p.parameter.name()).collect();
         write_transitions_vs_parameter(
             &out.join("transitions_vs_parameter.csv"),
-            study.random[0].parameter.name(),
+            &names,
             samples,
             extras,
         )?;

@@ -118,28 +118,41 @@ pub fn write_reliability(path: &Path, rows: &[Reliability]) -> Result<(), StudyE
     Ok(write_atomically(path, csv.as_bytes())?)
 }
 
-/// `transitions_vs_parameter.csv`: every transition of every sample and extra run with the first
-/// random parameter (`parameter`), m from the toe to the millimetre.
+/// `transitions_vs_parameter.csv`: every transition of every sample and extra run with the value
+/// of each random parameter (`parameters`, one column each, in the study's order), m from the toe
+/// to the millimetre.
 pub fn write_transitions_vs_parameter(
     path: &Path,
-    parameter: &str,
+    parameters: &[&str],
     samples: &[Sample],
     extras: &[Sample],
 ) -> Result<(), StudyError> {
-    let mut csv =
-        format!("sample,{parameter},wheelset,side,from_rail,to_rail,start_m,end_m,crossover_m\n");
+    let mut csv = format!(
+        "sample,{},wheelset,side,from_rail,to_rail,start_m,end_m,crossover_m\n",
+        parameters.join(",")
+    );
     let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:.3}"));
     for s in samples.iter().chain(extras) {
         for tr in &s.record.transitions {
-            let _ = writeln!(
+            let _ = write!(
                 csv,
-                "{},{},{},{},{},{},{},{},{}",
+                "{}",
                 if s.record.index >= EXTRA_BASE {
                     "extra".to_string()
                 } else {
                     s.record.index.to_string()
-                },
-                Num(s.record.parameters.first().copied().unwrap_or(f64::NAN)),
+                }
+            );
+            for i in 0..parameters.len() {
+                let _ = write!(
+                    csv,
+                    ",{}",
+                    Num(s.record.parameters.get(i).copied().unwrap_or(f64::NAN))
+                );
+            }
+            let _ = writeln!(
+                csv,
+                ",{},{},{},{},{},{},{}",
                 tr.wheelset,
                 tr.side,
                 tr.from,
@@ -236,4 +249,48 @@ pub fn write_samples_netcdf(
             ),
         ],
     )?)
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+
+    use super::*;
+    use crate::sample_store::SampleRecord;
+
+    /// Regression (issue 18): a study with the irregularity field and the inside distance wrote
+    /// its transitions against θ₁ alone, so the inside distance behind each transition was lost.
+    #[test]
+    fn transitions_carry_every_random_parameter() {
+        let record: SampleRecord = serde_json::from_value(serde_json::json!({
+            "index": 7, "parameters": [0.25, 0.75, 1.354], "probability": 0.01,
+            "study_hash": "", "modal_hash": "", "completed": true, "failure": null,
+            "responses": [], "rows": 0, "first_mileage_m": 0.0, "pitch_m": 0.01,
+            "raw_max": [], "steps": 0, "wall_s": 0.0,
+            "transitions": [{"wheelset": 1, "side": "right", "from": "curved_stock",
+                "to": "straight_switch", "start_m": 5.48, "end_m": 5.97, "crossover_m": 5.74}]
+        }))
+        .unwrap();
+        let sample = Sample {
+            record,
+            values: Vec::new(),
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("transitions_vs_parameter.csv");
+        let names = [
+            "irregularity_theta_1",
+            "irregularity_theta_2",
+            "inside_distance_m",
+        ];
+        write_transitions_vs_parameter(&path, &names, &[sample], &[]).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(
+            lines,
+            [
+                "sample,irregularity_theta_1,irregularity_theta_2,inside_distance_m,wheelset,side,from_rail,to_rail,start_m,end_m,crossover_m",
+                "7,0.25,0.75,1.354,1,right,curved_stock,straight_switch,5.480,5.970,5.740",
+            ]
+        );
+    }
 }
