@@ -203,36 +203,14 @@ fn a_study_with_the_field_and_the_inside_distance_runs_and_spreads_the_response(
     assert!(y.max_range.0 > 1e-3, "ws1_y range {:?}", y.max_range);
 }
 
-#[test]
-fn the_example_study_parses() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../studies/irregularity_plain.toml");
-    let s = StudyFile::parse(&StudySource::file(&path).unwrap())
-        .map_err(|e| e.one_line())
-        .unwrap();
-    assert_eq!(s.random.len(), 3);
-    assert!(RandomIrregularity::from_study(&s).unwrap().is_some());
-}
-
-/// The turnout example (flexible No.18, the field and the seed's inside distance on inverse-CDF
-/// points) parses and builds its field: 36 terms per component on 300 points.
-#[test]
-fn the_turnout_example_study_parses_and_builds_its_field() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../studies/irregularity_turnout.toml");
-    let s = StudyFile::parse(&StudySource::file(&path).unwrap())
-        .map_err(|e| e.one_line())
-        .unwrap();
-    assert_eq!(s.random.len(), 3);
-    let field = RandomIrregularity::from_study(&s).unwrap().unwrap();
-    assert_eq!(field.terms(), 36);
-}
-
 /// Every example study with a random irregularity field parses and builds its field, with the
 /// number of terms its lattice carries (`studies/README.md` lists them).
 #[test]
 fn every_irregularity_example_study_parses_and_builds_its_field() {
     for (file, random, terms) in [
+        ("irregularity_plain.toml", 3, 36),
+        // Flexible No.18, the field and the seed's inside distance on inverse-CDF points.
+        ("irregularity_turnout.toml", 3, 36),
         ("irregularity_turnout_field.toml", 2, 37),
         ("verification_irregularity_plain.toml", 3, 36),
         ("verification_irregularity_plain_flexible.toml", 3, 36),
