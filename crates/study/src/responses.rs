@@ -156,19 +156,17 @@ pub fn resolve(name: &str, channels: &[Channel]) -> Result<Response, StudyError>
         }
     }
     let ride = match name {
-        "carbody_y_sperling" => Some(("carbody_y_acc", SperlingDirection::Lateral, "lateral")),
-        "carbody_z_sperling" => Some(("carbody_z_acc", SperlingDirection::Vertical, "vertical")),
+        "carbody_y_sperling" => Some(("carbody_y_acc", SperlingDirection::Lateral)),
+        "carbody_z_sperling" => Some(("carbody_z_acc", SperlingDirection::Vertical)),
         _ => None,
     };
-    if let Some((channel, direction, word)) = ride
+    if let Some((channel, direction)) = ride
         && find(channels, channel).is_some()
     {
         return Ok(Response {
             name: name.to_string(),
             unit: "1".to_string(),
-            description: format!(
-                "Sperling ride index Wz of the carbody {word} acceleration (GB/T 5599-2019), sliding {SPERLING_WINDOW_S} s window, 0.5-40 Hz"
-            ),
+            description: sperling_description(direction, SPERLING_WINDOW_S),
             extraction: Extraction::Sperling(channel.to_string(), direction, SPERLING_WINDOW_S),
             raw: vec![channel.to_string()],
             lowpass_hz: None,
@@ -227,6 +225,17 @@ pub fn available(channels: &[Channel]) -> Vec<(String, String, String)> {
     out
 }
 
+/// The description of a Sperling index response over a `window_s` window.
+fn sperling_description(direction: SperlingDirection, window_s: f64) -> String {
+    let word = match direction {
+        SperlingDirection::Lateral => "lateral",
+        SperlingDirection::Vertical => "vertical",
+    };
+    format!(
+        "Sperling ride index Wz of the carbody {word} acceleration (GB/T 5599-2019), sliding {window_s} s window, 0.5-40 Hz"
+    )
+}
+
 impl Response {
     /// Whether `[responses] lowpass_hz` applies to this response: a force (unit N) not already
     /// filtered by its standard, i.e. one channel or a sum of channels as they are — the per-rail
@@ -256,13 +265,10 @@ impl Response {
     /// if it is a Sperling index (unchanged otherwise, or for `None`); the description says so.
     pub fn with_sperling_window(mut self, seconds: Option<f64>) -> Self {
         if let Some(seconds) = seconds
-            && let Extraction::Sperling(_, _, window) = &mut self.extraction
+            && let Extraction::Sperling(_, direction, window) = &mut self.extraction
         {
-            let former = format!("sliding {window} s window");
             *window = seconds;
-            self.description = self
-                .description
-                .replace(&former, &format!("sliding {seconds} s window"));
+            self.description = sperling_description(*direction, seconds);
         }
         self
     }
